@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(clod VERSION 0.1.0 DESCRIPTION "Discrete element soil-tool simulator" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(CLOD_TESTS "Build the test suite" ON)
+option(CLOD_WITH_DOE "Build the design-of-experiments module" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+  if(CLOD_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# Version and git revision, recorded in every run.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CLOD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CLOD_GIT_REVISION)
+  set(CLOD_GIT_REVISION "unknown")
+endif()
+configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
+
+add_subdirectory(src)
+if(CLOD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

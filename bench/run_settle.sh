@@ -1,0 +1,120 @@
+#!/bin/bash
+# Case `settle`: Clod beside LIGGGHTS 3.8 and LAMMPS on the same settled soil bed, in one go.
+#   bash bench/run_settle.sh [stage ...]      (from anywhere; see bench/README.md)
+#   stages (default: all, in order): init settle tile bench table
+#   env: CODES="clod lig lmp"  NS="10000 50000 200000"  NPS="1 2"  NBENCH=2000  NWARM=1000
+#        CLOD=build/clod  PEERS=../shared/peers  WORK=bench/work  SETTLE_THREADS=$(nproc)
+# Everything is written under $WORK/settle (git-ignored); the table also goes to
+# $WORK/settle/results_settle.md. Installs nothing: a missing peer is reported and skipped.
+set -u
+BENCH="$(cd "$(dirname "$0")" && pwd)"
+ROOT="$(dirname "$BENCH")"
+PEERS="${PEERS:-$ROOT/../shared/peers}"
+WORK="${WORK:-$BENCH/work}"
+CLOD="${CLOD:-$ROOT/build/clod}"
+STAGES="${*:-init settle tile bench table}"
+CODES="${CODES:-clod lig lmp}"
+NS="${NS:-10000 50000 200000}"
+NPS="${NPS:-1 2}"
+NBENCH="${NBENCH:-2000}"; NWARM="${NWARM:-1000}"
+SETTLE_THREADS="${SETTLE_THREADS:-$(nproc)}"
+PY=/usr/bin/python3
+MPI="mpirun --allow-run-as-root --bind-to core"
+declare -A EXE=([lig]=liggghts [lmp]=lmp) EXT=([lig]=liggghts [lmp]=lammps)
+declare -A RX=([10000]=1 [50000]=5 [200000]=5) RY=([10000]=1 [50000]=1 [200000]=4)
+W="$WORK/settle"
+
+die() { echo "run_settle: $*" >&2; exit 1; }
+for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4)"; done
+
+# --- which codes can run here ------------------------------------------------------------
+codes=""
+for c in $CODES; do
+  case $c in
+  lig|lmp)
+    if ! command -v "${EXE[$c]}" >/dev/null || ! command -v mpirun >/dev/null; then
+      echo "run_settle: skipping $c: '${EXE[$c]}' or 'mpirun' not found; install the peers with:"
+      echo "  apt-get install liggghts lammps openmpi-bin"
+      continue
+    fi ;;
+  clod)
+    if ! "$CLOD" run --help >/dev/null 2>&1; then
+      echo "run_settle: skipping clod: $CLOD missing or not working; build it with: scripts/setup"
+      continue
+    fi ;;
+  *) die "unknown code '$c' (use clod, lig, lmp)" ;;
+  esac
+  codes="$codes $c"
+done
+$PY -c "import numpy" 2>/dev/null || die "/usr/bin/python3 lacks numpy: apt-get install python3-numpy"
+case " $STAGES " in *" bench "*)
+  [ -x /usr/bin/time ] || die "/usr/bin/time missing (peak memory): apt-get install time" ;;
+esac
+
+mkdir -p "$W" "$WORK/common"
+cd "$W"
+box() { sed -n 's/^box: //p' "$1"; }          # xlo xhi ylo yhi zlo zhi of a converter log
+ok() { grep -q "^\s*Loop time of" "$1" 2>/dev/null; }
+
+for st in $STAGES; do
+  case $st in
+  init)    # copies of the peers' inputs; the 10k lattice; its Clod CSV
+    cp -f "$PEERS"/settle/* . && cp -f "$PEERS"/common/* ../common/ && chmod -R u+w . ../common
+    [ -f init_10000.data ] || $PY ../common/gen_lattice.py 10000
+    if [[ " $codes " == *" clod "* ]]; then
+      $PY "$BENCH/tools/lammps_data_to_clod_csv.py" init_10000.data init_10000.csv | tee init_10000.box
+    fi ;;
+  settle)  # settle the 10k lattice for 0.8 s, once per code (untimed)
+    for c in $codes; do
+      echo "settle $c 10000"
+      if [ "$c" = clod ]; then
+        b=($(box init_10000.box))
+        rm -rf clod_settle_10000
+        "$CLOD" run "$BENCH/settle/settle.yaml" --out clod_settle_10000 --threads "$SETTLE_THREADS" --quiet \
+            --set "particles.0.csv=$W/init_10000.csv" \
+            --set "domain.min=[${b[0]},${b[2]},${b[4]}]" --set "domain.max=[${b[1]},${b[3]},${b[5]}]" \
+            > log.settle.clod.10000 2>&1 || echo "settle clod FAILED: see $W/log.settle.clod.10000"
+      else
+        ${EXE[$c]} -var N 10000 -in in.settle.${EXT[$c]} -log log.settle.$c.10000 -screen none \
+            || echo "settle $c FAILED: see $W/log.settle.$c.10000"
+      fi
+    done ;;
+  tile)    # tile the settled 10k bed laterally to each N (periodic in x, y: seamless)
+    for c in $codes; do for N in $NS; do
+      if [ "$c" = clod ]; then
+        b=($(box init_10000.box))
+        Lx=$($PY -c "print(${b[1]}-${b[0]})"); Ly=$($PY -c "print(${b[3]}-${b[2]})")
+        $PY "$BENCH/tools/tile_clod_csv.py" clod_settle_10000/particles.csv "$Lx" "$Ly" ${RX[$N]} ${RY[$N]} \
+            settled_clod_$N.csv --origin "${b[0]}" "${b[2]}" --zmax "${b[5]}" | tee settled_clod_$N.box
+      else
+        $PY ../common/tile.py settled_${c}_10000.dump ${RX[$N]} ${RY[$N]} settled_${c}_$N.data
+      fi
+    done; done ;;
+  bench)   # NWARM untimed + NBENCH timed steps at each N and core count; peak RSS by /usr/bin/time
+    for c in $codes; do for N in $NS; do for np in $NPS; do
+      tag=$c.$N.np$np
+      echo "bench $tag"
+      rm -f mem.$tag.r*.txt log.bench.$tag
+      if [ "$c" = clod ]; then
+        b=($(box init_10000.box))
+        end=$($PY -c "print(($NWARM + $NBENCH) * 1e-5)")
+        max=$($PY -c "print('[%.9g,%.9g,%.9g]' % (${b[0]}+${RX[$N]}*(${b[1]}-${b[0]}), ${b[2]}+${RY[$N]}*(${b[3]}-${b[2]}), ${b[5]}))")
+        rm -rf clod_bench_$tag
+        OMP_NUM_THREADS=$np OMP_PLACES=cores OMP_PROC_BIND=close \
+          /usr/bin/time -v -o mem.$tag.r0.txt "$CLOD" run "$BENCH/settle/bench.yaml" --out clod_bench_$tag \
+            --threads $np --quiet --warmup-steps $NWARM \
+            --set simulation.end_time=$end --set output.interval=$end --set output.particles_csv=false \
+            --set "particles.0.csv=$W/settled_clod_$N.csv" \
+            --set "domain.min=[${b[0]},${b[2]},${b[4]}]" --set "domain.max=$max" \
+            > log.bench.$tag 2>&1 || echo "bench $tag FAILED: see $W/log.bench.$tag"
+      else
+        $MPI -np $np sh -c "/usr/bin/time -v -o mem.$tag.r\$OMPI_COMM_WORLD_RANK.txt ${EXE[$c]} -var N $N \
+            -var nwarm $NWARM -var nbench $NBENCH -in in.bench.${EXT[$c]} -log log.bench.$tag -screen none" \
+            || echo "bench $tag FAILED: see $W/log.bench.$tag"
+        ok log.bench.$tag || echo "bench $tag: no timing in $W/log.bench.$tag"
+      fi
+    done; done; done ;;
+  table)   $PY "$BENCH/tools/settle_table.py" "$W" | tee results_settle.md ;;
+  *) die "unknown stage '$st' (use init settle tile bench table)" ;;
+  esac
+done

@@ -1,0 +1,45 @@
+# Engine: plain physics on plain data. No YAML, no files.
+add_library(clod_engine STATIC
+  particles/particles.cpp
+  particles/size_distribution.cpp
+  particles/box_fill.cpp
+  contact/material_table.cpp
+  neighbor/cell_grid.cpp
+  neighbor/neighbor_list.cpp
+  solver/simulation.cpp
+  solver/time_step.cpp
+)
+target_include_directories(clod_engine PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(clod_engine PUBLIC OpenMP::OpenMP_CXX)
+
+# Scene files, writers and run bookkeeping.
+add_library(clod_io STATIC
+  io/scene_error.cpp
+  io/yaml_reader.cpp
+  io/scene_loader.cpp
+  io/scene_builder.cpp
+  io/particle_csv.cpp
+  io/atomic_file.cpp
+  io/vtk_writer.cpp
+  io/run_writer.cpp
+)
+target_link_libraries(clod_io PUBLIC clod_engine yaml-cpp nlohmann_json::nlohmann_json)
+
+if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt)
+  add_subdirectory(doe)
+endif()
+
+add_library(clod_app STATIC
+  app/cmd_run.cpp
+  app/progress.cpp
+)
+target_link_libraries(clod_app PUBLIC clod_io CLI11::CLI11)
+if(TARGET clod_doe AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/cmd_doe.cpp)
+  target_sources(clod_app PRIVATE app/cmd_doe.cpp)
+  target_link_libraries(clod_app PUBLIC clod_doe)
+  target_compile_definitions(clod_app PUBLIC CLOD_HAVE_DOE=1)
+endif()
+
+add_executable(clod app/main.cpp)
+target_link_libraries(clod PRIVATE clod_app)
+set_target_properties(clod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,210 @@
+// clod run SCENE --out DIR: one simulation from a scene file.
+// clod validate SCENE: the same checks without running.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/progress.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_writer.hpp"
+#include "io/scene_builder.hpp"
+#include "io/scene_error.hpp"
+#include "io/scene_spec.hpp"
+#include "version.hpp"
+
+namespace clod {
+
+namespace {
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  int threads = 0;
+  std::vector<std::string> sets;
+  long long warmup_steps = 0;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+
+nlohmann::json timers_json(const PhaseTimers& t) {
+  return {{"neighbor", t.neighbor}, {"pair_forces", t.pair_forces}, {"gather", t.gather},
+          {"walls", t.walls},       {"integrate", t.integrate},     {"output", t.output}};
+}
+
+nlohmann::json state_json(const Simulation& sim) {
+  const double n = static_cast<double>(std::max<std::size_t>(1, sim.particles().size()));
+  return {{"time", sim.time()},
+          {"steps", sim.step_index()},
+          {"particle_count", sim.particles().size()},
+          {"lost_particles", sim.lost_particles()},
+          {"pair_contacts", sim.active_pair_contacts()},
+          {"wall_contacts", sim.active_wall_contacts()},
+          {"contacts_per_particle", 2.0 * static_cast<double>(sim.active_pair_contacts()) / n},
+          {"kinetic_energy", sim.kinetic_energy()},
+          {"neighbor_builds", sim.neighbors().builds()}};
+}
+
+int run_scene(const RunOptions& o) {
+  const SceneSpec scene = load_scene(o.scene, o.sets);
+  BuiltScene built = build_scene(scene);
+  check_output_folder(o.out, o.overwrite);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  Simulation& sim = *built.simulation;
+  sim.initialize();
+
+  RunWriter writer(o.out, scene.resolved, {scene.output.particles_csv, scene.output.vtk},
+                   built.material_names, o.overwrite);
+  const long long total_steps = std::llround(built.end_time / built.time_step);
+  nlohmann::json record = {
+      {"clod_version", kVersion},
+      {"git_revision", kGitRevision},
+      {"scene_file", scene.file},
+      {"scene_digest", "fnv1a64:" + fnv1a_digest(scene.resolved)},
+      {"overrides", o.sets},
+      {"started", utc_now()},
+      {"status", "running"},
+      {"threads", omp_get_max_threads()},
+      {"time_step", built.time_step},
+      {"rayleigh_time", built.rayleigh_time},
+      {"time_step_fraction_of_rayleigh", built.time_step / built.rayleigh_time},
+      {"end_time", built.end_time},
+      {"planned_steps", total_steps},
+      {"skin", sim.skin()},
+      {"seed", scene.simulation.seed},
+      {"initial", state_json(sim)},
+  };
+  writer.write_run_json(record);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto timed_start = wall_start;
+  auto frame = [&] {
+    ScopedPhase phase(sim.timers().output);
+    writer.write_frame(sim);
+  };
+  frame();
+  const double interval = scene.output.interval;
+  double next_frame = interval;
+  std::int64_t last_frame_step = 0;
+  Progress progress(built.end_time, o.quiet);
+  try {
+    for (long long s = 1; s <= total_steps; ++s) {
+      if (s == o.warmup_steps + 1) timed_start = std::chrono::steady_clock::now();
+      sim.step();
+      if (interval > 0.0 && sim.time() >= next_frame - 0.5 * built.time_step) {
+        frame();
+        last_frame_step = sim.step_index();
+        while (next_frame <= sim.time() + 0.5 * built.time_step) next_frame += interval;
+      }
+      progress.update(sim.time(), sim.step_index(), sim.particles().size());
+    }
+  } catch (const std::exception& e) {
+    progress.finish();
+    record["status"] = "failed";
+    record["error"] = e.what();
+    record["final"] = state_json(sim);
+    writer.write_run_json(record);
+    throw;
+  }
+  if (last_frame_step != sim.step_index()) frame();
+  progress.finish();
+  const auto wall_end = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(wall_end - wall_start).count();
+  const double timed = std::chrono::duration<double>(wall_end - timed_start).count();
+  const long long timed_steps = std::max(0LL, total_steps - o.warmup_steps);
+  const double n = static_cast<double>(sim.particles().size());
+
+  record["status"] = "finished";
+  record["finished"] = utc_now();
+  record["final"] = state_json(sim);
+  record["frames"] = writer.frames();
+  record["wall_seconds"] = wall;
+  record["phase_seconds"] = timers_json(sim.timers());
+  record["timing"] = {{"warmup_steps", o.warmup_steps},
+                      {"timed_steps", timed_steps},
+                      {"timed_seconds", timed},
+                      {"particle_steps_per_second", timed > 0 ? n * static_cast<double>(timed_steps) / timed : 0.0}};
+  writer.write_run_json(record);
+
+  std::printf("clod run: %s\n", scene.file.c_str());
+  std::printf("  %zu particles, %zu walls, %lld steps of %.4g s (%.1f %% of Rayleigh time %.4g s) "
+              "to t = %.4g s\n",
+              sim.particles().size(), sim.walls().size(), total_steps, built.time_step,
+              100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time, sim.time());
+  std::printf("  %.2f s wall on %d threads: %.3g particle-steps/s; %.2f contacts per particle; "
+              "kinetic energy %.4g J; %zu lost\n",
+              wall, omp_get_max_threads(), n * static_cast<double>(total_steps) / std::max(wall, 1e-9),
+              2.0 * static_cast<double>(sim.active_pair_contacts()) / std::max(n, 1.0),
+              sim.kinetic_energy(), sim.lost_particles());
+  std::printf("  output: %s/ (%zu frames: %s%s run.json)\n", o.out.c_str(), writer.frames(),
+              scene.output.particles_csv ? "particles.csv, " : "",
+              scene.output.vtk ? "particles.pvd + particles/*.vtu, " : "");
+  return 0;
+}
+
+int report_errors(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 3;
+  }
+}
+
+}  // namespace
+
+void register_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run one simulation from a scene file");
+  run->add_option("scene", options->scene, "Scene file (YAML)")->required();
+  run->add_option("--out,-o", options->out, "Output folder")->required();
+  run->add_option("--threads,-j", options->threads, "OpenMP threads (default: all cores)");
+  run->add_option("--set", options->sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
+  run->add_option("--warmup-steps", options->warmup_steps,
+                  "Exclude this many first steps from run.json's timing block");
+  run->add_flag("--overwrite", options->overwrite, "Replace an earlier run in --out");
+  run->add_flag("--quiet,-q", options->quiet, "No progress output");
+  run->callback([options] {
+    const int code = report_errors([&] { return run_scene(*options); });
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+void register_validate_command(CLI::App& app) {
+  auto scene_path = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
+  CLI::App* validate = app.add_subcommand("validate", "Check a scene file without running it");
+  validate->add_option("scene", *scene_path, "Scene file (YAML)")->required();
+  validate->add_option("--set", *sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
+  validate->callback([scene_path, sets] {
+    const int code = report_errors([&] {
+      const SceneSpec scene = load_scene(*scene_path, *sets);
+      BuiltScene built = build_scene(scene);
+      built.simulation->initialize();
+      std::printf("%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
+                  "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
+                  scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
+                  scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
+                  built.rayleigh_time, std::llround(built.end_time / built.time_step));
+      return 0;
+    });
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace clod

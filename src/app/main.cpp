@@ -1,0 +1,27 @@
+// clod: one executable, one subcommand per job. `clod --help` lists them.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "app/commands.hpp"
+#include "version.hpp"
+#ifdef CLOD_HAVE_DOE
+#include "app/cmd_doe.hpp"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"Clod: discrete element simulation of soil-tool interaction"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(clod::kVersion) + " (" + clod::kGitRevision + ")");
+  clod::register_run_command(app);
+  clod::register_validate_command(app);
+#ifdef CLOD_HAVE_DOE
+  clod::register_doe_command(app);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return 0;
+}

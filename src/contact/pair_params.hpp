@@ -1,0 +1,46 @@
+#pragma once
+// Contact parameters of one material pair, precomputed once so the hot loop only reads them.
+#include <cstdint>
+
+namespace clod {
+
+/// Rolling resistance sub-model.
+enum class RollingModel : std::uint8_t {
+  kNone,
+  /// Constant directional torque on each particle's own angular velocity, arm = centre to contact
+  /// point (EDEM's default, "type A" of Ai et al. 2011).
+  kConstantTorqueEdem,
+  /// Constant directional torque on the relative angular velocity, arm = R* (LIGGGHTS `cdt`).
+  kConstantTorqueRelative,
+  /// Elastic-plastic spring-dashpot ("type C" of Ai et al. 2011), recommended for static piles.
+  kEpsd,
+};
+
+/// Cohesion sub-model.
+enum class CohesionModel : std::uint8_t {
+  kNone,
+  /// EDEM's "Hertz-Mindlin with JKR": attraction whenever the gap is below delta_c, on approach as
+  /// on separation (reference study Eq. 3-7).
+  kJkr,
+  /// Hysteretic JKR (LAMMPS `jkr`, EDEM "JKR V2"): a contact forms only on touching (overlap >= 0)
+  /// and then holds until the gap exceeds delta_c.
+  kJkrHysteretic,
+};
+
+/// Everything the contact law needs about a material pair. SI units throughout.
+struct PairParams {
+  double e_star = 0.0;            ///< effective Young's modulus E* (Pa)
+  double g_star = 0.0;            ///< effective shear modulus G* (Pa)
+  double beta = 0.0;              ///< damping ratio from restitution, ln e / sqrt(ln^2 e + pi^2) (<= 0)
+  double friction = 0.0;          ///< static (sliding) friction coefficient mu_s
+  double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
+  double rolling_damping = 0.3;   ///< EPSD viscous damping ratio eta_r (Ai et al. 2011)
+  double surface_energy = 0.0;    ///< JKR surface energy gamma (J/m^2)
+  RollingModel rolling = RollingModel::kConstantTorqueEdem;
+  CohesionModel cohesion = CohesionModel::kNone;
+  /// Derived (set by make_pair_params): |delta_c|^3 / R* (m^2), so the hot loop tests the end of
+  /// the cohesive range as -delta^3 > jkr_range_coef R* without a cube root.
+  double jkr_range_coef = 0.0;
+};
+
+}  // namespace clod

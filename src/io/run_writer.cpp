@@ -1,0 +1,59 @@
+#include "io/run_writer.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/particle_csv.hpp"
+
+namespace clod {
+
+void check_output_folder(const std::filesystem::path& dir, bool overwrite) {
+  if (!overwrite && std::filesystem::exists(dir / "run.json")) {
+    throw std::runtime_error(dir.string() + ": holds an earlier run (run.json); choose another --out "
+                             "or pass --overwrite to replace it");
+  }
+}
+
+RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scene,
+                     RunWriterOptions options, std::vector<std::string> material_names,
+                     bool overwrite)
+    : dir_(std::move(dir)), options_(options), material_names_(std::move(material_names)) {
+  check_output_folder(dir_, overwrite);
+  std::filesystem::create_directories(dir_);
+  if (overwrite) {
+    for (const char* stale : {"particles.csv", "particles.pvd", "run.json"}) {
+      std::filesystem::remove(dir_ / stale);
+    }
+    std::filesystem::remove_all(dir_ / "particles");
+  }
+  write_file_atomically(dir_ / "scene.yaml", resolved_scene + "\n");
+  if (options_.particles_csv) {
+    csv_.open(dir_ / "particles.csv", std::ios::binary | std::ios::trunc);
+    if (!csv_) throw std::runtime_error((dir_ / "particles.csv").string() + ": cannot create");
+    csv_ << kParticleCsvHeader << '\n';
+  }
+  if (options_.vtk) std::filesystem::create_directories(dir_ / "particles");
+}
+
+void RunWriter::write_frame(const Simulation& simulation) {
+  if (options_.particles_csv) {
+    write_particle_csv_frame(csv_, simulation.time(), simulation.particles(), material_names_);
+    csv_.flush();
+    if (!csv_) throw std::runtime_error((dir_ / "particles.csv").string() + ": write failed (disk full?)");
+  }
+  if (options_.vtk) {
+    char name[64];
+    std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", frames_);
+    write_file_atomically(dir_ / name, particles_vtu(simulation.particles()));
+    pvd_.push_back({simulation.time(), name});
+    write_file_atomically(dir_ / "particles.pvd", pvd_collection(pvd_));
+  }
+  ++frames_;
+}
+
+void RunWriter::write_run_json(const nlohmann::json& record) const {
+  write_file_atomically(dir_ / "run.json", record.dump(2) + "\n");
+}
+
+}  // namespace clod

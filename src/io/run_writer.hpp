@@ -1,0 +1,45 @@
+#pragma once
+// The output folder of one run: scene.yaml (resolved copy), particles.csv, VTK frames with a
+// .pvd series, and run.json. Frames and run.json are written atomically.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "io/vtk_writer.hpp"
+#include "solver/simulation.hpp"
+
+namespace clod {
+
+struct RunWriterOptions {
+  bool particles_csv = true;
+  bool vtk = false;
+};
+
+class RunWriter {
+ public:
+  /// Creates the folder and writes scene.yaml. Refuses a folder that already holds a run unless
+  /// `overwrite` (then only Clod's own files are replaced).
+  RunWriter(std::filesystem::path dir, const std::string& resolved_scene, RunWriterOptions options,
+            std::vector<std::string> material_names, bool overwrite);
+
+  void write_frame(const Simulation& simulation);
+  void write_run_json(const nlohmann::json& record) const;
+  const std::filesystem::path& dir() const { return dir_; }
+  std::size_t frames() const { return frames_; }
+
+ private:
+  std::filesystem::path dir_;
+  RunWriterOptions options_;
+  std::vector<std::string> material_names_;
+  std::ofstream csv_;
+  std::vector<PvdEntry> pvd_;
+  std::size_t frames_ = 0;
+};
+
+/// Throws std::runtime_error if `dir` holds an earlier run and `overwrite` is false.
+void check_output_folder(const std::filesystem::path& dir, bool overwrite);
+
+}  // namespace clod

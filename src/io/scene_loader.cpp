@@ -1,0 +1,320 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/scene_error.hpp"
+#include "io/scene_spec.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace clod {
+
+namespace {
+
+std::string where(const YamlReader& r) {
+  return r.file() + ":" + std::to_string(r.line()) + ": " + r.path();
+}
+
+void apply_override(YAML::Node root, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw SceneError(file + ": --set '" + assignment + "': expected KEY=VALUE, e.g. simulation.end_time=0.5");
+  }
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file + ": --set " + key + ": value is not valid YAML: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  // Walk down by reassigning a handle: yaml-cpp nodes are references into the tree.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node current = chain.back();
+    const std::string& p = parts[k];
+    const bool index = !p.empty() && p.find_first_not_of("0123456789") == std::string::npos;
+    if (index && current.IsSequence()) {
+      const std::size_t i = std::stoul(p);
+      if (i >= current.size()) {
+        throw SceneError(file + ": --set " + key + ": list has " + std::to_string(current.size()) + " entries");
+      }
+      chain.push_back(current[i]);
+    } else {
+      if (!current[p].IsDefined()) current[p] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(current[p]);
+    }
+  }
+  YAML::Node parent = chain.back();
+  const std::string& last = parts.back();
+  const bool index = !last.empty() && last.find_first_not_of("0123456789") == std::string::npos;
+  if (index && parent.IsSequence()) {
+    const std::size_t i = std::stoul(last);
+    if (i >= parent.size()) throw SceneError(file + ": --set " + key + ": index out of range");
+    parent[i] = value;
+  } else {
+    parent[last] = value;
+  }
+}
+
+RollingModel parse_rolling(const YamlReader& r) {
+  const std::string s = r.text("rolling_model", "edem");
+  if (s == "edem" || s == "constant_torque") return RollingModel::kConstantTorqueEdem;
+  if (s == "relative" || s == "cdt") return RollingModel::kConstantTorqueRelative;
+  if (s == "epsd") return RollingModel::kEpsd;
+  if (s == "none") return RollingModel::kNone;
+  r.fail("rolling_model", "unknown model '" + s + "'; use edem, relative, epsd or none");
+}
+
+CohesionModel parse_cohesion(const YamlReader& r) {
+  const std::string s = r.text("cohesion", "jkr");
+  if (s == "jkr") return CohesionModel::kJkr;
+  if (s == "jkr_hysteretic") return CohesionModel::kJkrHysteretic;
+  if (s == "none") return CohesionModel::kNone;
+  r.fail("cohesion", "unknown model '" + s + "'; use jkr, jkr_hysteretic or none");
+}
+
+SimulationSpec parse_simulation(const YamlReader& r) {
+  r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
+                "seed", "skin", "sort_every"});
+  SimulationSpec s;
+  if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
+  s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
+  s.allow_large_time_step = r.boolean("allow_large_time_step", false);
+  s.end_time = r.positive("end_time");
+  s.gravity = r.vec3("gravity", s.gravity);
+  const long long seed = r.integer("seed", 1);
+  if (seed < 0) r.fail("seed", "must not be negative");
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.skin = r.non_negative("skin", 0.0);
+  s.sort_every = static_cast<int>(r.integer("sort_every", 20));
+  if (s.sort_every < 1) r.fail("sort_every", "must be at least 1");
+  return s;
+}
+
+Domain parse_domain(const YamlReader& r) {
+  r.allow_only({"min", "max", "periodic"});
+  Domain d;
+  d.bounded = true;
+  d.min = r.vec3("min");
+  d.max = r.vec3("max");
+  for (int a = 0; a < 3; ++a) {
+    if (!(d.max[a] > d.min[a])) r.fail("max", "each component must exceed the one of domain.min");
+  }
+  if (r.has("periodic")) {
+    const YamlReader p = r.child("periodic");
+    if (!p.is_sequence() || p.size() != 3) p.fail("expected three booleans [x, y, z]");
+    for (std::size_t a = 0; a < 3; ++a) {
+      bool v;
+      if (!YAML::convert<bool>::decode(p.node()[a], v)) p.at(a).fail("expected true or false");
+      d.periodic[a] = v;
+    }
+  }
+  return d;
+}
+
+SizeDistribution parse_size(const YamlReader& parent) {
+  SizeDistribution s;
+  const YamlReader r = parent.child("radius");
+  if (r.is_scalar()) {
+    s.radius = r.as_number();
+    if (!(s.radius > 0.0)) r.fail("must be positive, got " + r.node().Scalar());
+    return s;
+  }
+  r.allow_only({"distribution", "min", "max", "mean", "std", "nominal"});
+  const std::string kind = r.text("distribution");
+  if (kind == "uniform") {
+    s.kind = SizeDistribution::Kind::kUniformRadius;
+    s.min = r.positive("min");
+    s.max = r.positive("max");
+  } else if (kind == "volume_factor") {
+    s.kind = SizeDistribution::Kind::kVolumeFactor;
+    s.radius = r.positive("nominal");
+    s.min = r.positive("min");
+    s.max = r.positive("max");
+  } else if (kind == "normal" || kind == "lognormal") {
+    s.kind = kind == "normal" ? SizeDistribution::Kind::kNormal : SizeDistribution::Kind::kLogNormal;
+    s.mean = r.positive("mean");
+    s.std = r.non_negative("std", 0.0);
+    s.min = r.positive("min", s.mean * 0.5);
+    s.max = r.positive("max", s.mean * 1.5);
+  } else {
+    r.fail("distribution", "unknown distribution '" + kind +
+                               "'; use uniform, volume_factor, normal or lognormal");
+  }
+  if (s.max < s.min) r.fail("max", "must not be below min");
+  return s;
+}
+
+ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string& scene_dir) {
+  ParticleSourceSpec p;
+  p.where = where(r);
+  if (r.has("csv")) {
+    r.allow_only({"csv", "material", "tag"});
+    p.kind = ParticleSourceSpec::Kind::kCsv;
+    const std::filesystem::path csv = r.text("csv");
+    p.csv_path = csv.is_absolute() ? csv.string() : (std::filesystem::path(scene_dir) / csv).string();
+    p.material = r.text("material", "");
+    p.tag = static_cast<int>(r.integer("tag", -1));
+    if (!std::filesystem::exists(p.csv_path)) r.fail("csv", "file not found: " + p.csv_path);
+  } else if (r.has("box")) {
+    r.allow_only({"box", "count", "material", "radius", "velocity", "tag", "seed"});
+    p.kind = ParticleSourceSpec::Kind::kBox;
+    const YamlReader box = r.child("box");
+    box.allow_only({"min", "max"});
+    p.box_min = box.vec3("min");
+    p.box_max = box.vec3("max");
+    for (int a = 0; a < 3; ++a) {
+      if (!(p.box_max[a] > p.box_min[a])) box.fail("max", "each component must exceed box.min");
+    }
+    const long long count = r.integer("count", -1);
+    if (count <= 0) r.fail("count", "a positive particle count is required");
+    p.count = static_cast<std::size_t>(count);
+    p.material = r.text("material");
+    p.size = parse_size(r);
+    p.velocity = r.vec3("velocity", {});
+    p.tag = static_cast<int>(r.integer("tag", 0));
+    if (r.has("seed")) p.seed = static_cast<std::uint64_t>(r.integer("seed", 1));
+    const double r_max = p.size.max_radius();
+    for (int a = 0; a < 3; ++a) {
+      if (p.box_max[a] - p.box_min[a] < 2.0 * r_max) {
+        box.fail("max", "box is thinner than one particle diameter along " + std::string(1, "xyz"[a]));
+      }
+    }
+  } else {
+    r.allow_only({"material", "radius", "position", "velocity", "angular_velocity", "tag"});
+    p.kind = ParticleSourceSpec::Kind::kSingle;
+    p.material = r.text("material");
+    p.radius = r.positive("radius");
+    p.position = r.vec3("position");
+    p.velocity = r.vec3("velocity", {});
+    p.angular_velocity = r.vec3("angular_velocity", {});
+    p.tag = static_cast<int>(r.integer("tag", 0));
+  }
+  return p;
+}
+
+WallSpec parse_wall(const YamlReader& r) {
+  WallSpec w;
+  w.where = where(r);
+  const std::string type = r.text("type");
+  if (type == "plane") {
+    r.allow_only({"type", "point", "normal", "material"});
+    w.type = WallSpec::Type::kPlane;
+    w.point = r.vec3("point");
+    w.normal = r.vec3("normal");
+    const double length = norm(w.normal);
+    if (!(length > 0.0)) r.fail("normal", "must not be the zero vector");
+    w.normal = w.normal / length;
+  } else if (type == "box") {
+    r.allow_only({"type", "min", "max", "material"});
+    w.type = WallSpec::Type::kBox;
+    w.min = r.vec3("min");
+    w.max = r.vec3("max");
+    for (int a = 0; a < 3; ++a) {
+      if (!(w.max[a] > w.min[a])) r.fail("max", "each component must exceed min");
+    }
+  } else {
+    r.fail("type", "unknown wall type '" + type + "'; use plane or box");
+  }
+  w.material = r.text("material");
+  return w;
+}
+
+}  // namespace
+
+SceneSpec parse_scene(const std::string& text, const std::string& file,
+                      const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(located_message(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
+  }
+  if (!root.IsMap()) throw SceneError(file + ": a scene is a YAML mapping (simulation:, materials:, ...)");
+  for (const std::string& o : overrides) apply_override(root, o, file);
+
+  SceneSpec scene;
+  scene.file = file;
+  YAML::Emitter emitter;
+  emitter << root;
+  scene.resolved = emitter.c_str();
+  const std::string scene_dir = std::filesystem::path(file).parent_path().string();
+
+  const YamlReader top(root, "", file);
+  top.allow_only({"simulation", "domain", "materials", "interactions", "walls", "particles", "output"});
+  scene.simulation = parse_simulation(top.child("simulation"));
+  if (top.has("domain")) scene.domain = parse_domain(top.child("domain"));
+
+  const YamlReader materials = top.child("materials");
+  materials.expect_map();
+  for (const auto& entry : materials.node()) {
+    const std::string name = entry.first.as<std::string>();
+    const YamlReader m(entry.second, "materials." + name, file);
+    m.allow_only({"density", "shear_modulus", "poisson"});
+    Material material{name, m.positive("density"), m.positive("shear_modulus"), m.number("poisson")};
+    if (material.poisson <= -1.0 || material.poisson >= 0.5) {
+      m.fail("poisson", "must lie in (-1, 0.5)");
+    }
+    scene.materials.push_back(material);
+  }
+  if (scene.materials.empty()) materials.fail("define at least one material");
+
+  const YamlReader interactions = top.child("interactions");
+  interactions.expect_sequence();
+  for (std::size_t k = 0; k < interactions.size(); ++k) {
+    const YamlReader r = interactions.at(k);
+    r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
+                  "surface_energy", "rolling_model", "rolling_damping", "cohesion"});
+    InteractionSpec spec;
+    spec.line = r.line();
+    const YamlReader names = r.child("materials");
+    if (!names.is_sequence() || names.size() != 2) names.fail("expected two material names [a, b]");
+    spec.material_a = names.node()[0].as<std::string>();
+    spec.material_b = names.node()[1].as<std::string>();
+    Interaction& v = spec.values;
+    v.restitution = r.positive("restitution");
+    if (v.restitution > 1.0) r.fail("restitution", "must lie in (0, 1]");
+    v.static_friction = r.non_negative("static_friction", 0.0);
+    v.rolling_friction = r.non_negative("rolling_friction", 0.0);
+    v.surface_energy = r.non_negative("surface_energy", 0.0);
+    v.rolling = parse_rolling(r);
+    v.rolling_damping = r.non_negative("rolling_damping", v.rolling_damping);
+    v.cohesion = parse_cohesion(r);
+    scene.interactions.push_back(spec);
+  }
+
+  if (top.has("walls")) {
+    const YamlReader walls = top.child("walls");
+    walls.expect_sequence();
+    for (std::size_t k = 0; k < walls.size(); ++k) scene.walls.push_back(parse_wall(walls.at(k)));
+  }
+
+  const YamlReader particles = top.child("particles");
+  particles.expect_sequence();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const YamlReader r = particles.at(k);
+    r.expect_map();
+    scene.particles.push_back(parse_particle_source(r, scene_dir));
+  }
+
+  if (top.has("output")) {
+    const YamlReader out = top.child("output");
+    out.allow_only({"interval", "particles_csv", "vtk"});
+    scene.output.interval = out.non_negative("interval", 0.0);
+    scene.output.particles_csv = out.boolean("particles_csv", true);
+    scene.output.vtk = out.boolean("vtk", false);
+  }
+  return scene;
+}
+
+SceneSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file (check the path)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path, overrides);
+}
+
+}  // namespace clod

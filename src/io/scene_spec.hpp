@@ -1,0 +1,86 @@
+#pragma once
+// SceneSpec: a scene file turned into plain, validated structs in SI units. Every default lives
+// here, with its unit; docs/scene.md documents the same keys.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contact/material_table.hpp"
+#include "math/vec3.hpp"
+#include "neighbor/domain.hpp"
+#include "particles/size_distribution.hpp"
+
+namespace clod {
+
+struct SimulationSpec {
+  std::optional<double> time_step;     ///< s; empty = auto (rayleigh_fraction x T_R)
+  double rayleigh_fraction = 0.2;      ///< used by auto
+  bool allow_large_time_step = false;  ///< accept time_step > 0.4 T_R
+  double end_time = 0.0;               ///< s
+  Vec3 gravity{0.0, 0.0, -9.81};       ///< m/s^2
+  std::uint64_t seed = 1;              ///< random generators (particle boxes)
+  double skin = 0.0;                   ///< m; 0 = 10 % of the smallest radius
+  int sort_every = 20;                 ///< spatial sort every this many neighbour rebuilds
+};
+
+struct InteractionSpec {
+  std::string material_a, material_b;
+  Interaction values;
+  int line = 0;
+};
+
+struct WallSpec {
+  enum class Type { kPlane, kBox };
+  Type type = Type::kPlane;
+  Vec3 point, normal;  ///< plane: a point and the normal towards the particles
+  Vec3 min, max;       ///< box: particles inside
+  std::string material;
+  std::string where;   ///< "file:line" for later errors
+};
+
+struct ParticleSourceSpec {
+  enum class Kind { kSingle, kCsv, kBox };
+  Kind kind = Kind::kSingle;
+  std::string material;  ///< material name (kSingle, kBox; kCsv: optional override)
+  std::string where;     ///< "file:line: particles[k]" for later errors
+  // kSingle
+  Vec3 position, velocity, angular_velocity;
+  double radius = 0.0;
+  int tag = 0;
+  // kCsv
+  std::string csv_path;  ///< resolved against the scene file's folder
+  // kBox
+  Vec3 box_min, box_max;
+  std::size_t count = 0;
+  SizeDistribution size;
+  std::optional<std::uint64_t> seed;
+};
+
+struct OutputSpec {
+  double interval = 0.0;       ///< s between frames; 0 = only the first and last state
+  bool particles_csv = true;   ///< DIR/particles.csv
+  bool vtk = false;            ///< DIR/particles/*.vtu + particles.pvd
+};
+
+struct SceneSpec {
+  std::string file;       ///< path of the scene file
+  std::string resolved;   ///< the scene as YAML after --set overrides (copied to DIR/scene.yaml)
+  SimulationSpec simulation;
+  Domain domain;
+  std::vector<Material> materials;
+  std::vector<InteractionSpec> interactions;
+  std::vector<WallSpec> walls;
+  std::vector<ParticleSourceSpec> particles;
+  OutputSpec output;
+};
+
+/// Reads and validates a scene. `overrides` are "dotted.path=yaml-value" strings applied first
+/// (list entries by index: particles.0.csv=bed.csv). Throws SceneError.
+SceneSpec load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same from YAML text; `file` names it in messages and anchors relative paths.
+SceneSpec parse_scene(const std::string& text, const std::string& file,
+                      const std::vector<std::string>& overrides = {});
+
+}  // namespace clod

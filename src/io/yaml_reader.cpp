@@ -1,0 +1,146 @@
+#include "io/yaml_reader.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "io/scene_error.hpp"
+
+namespace clod {
+
+YamlReader::YamlReader(YAML::Node node, std::string path, const std::string& file)
+    : node_(std::move(node)), path_(std::move(path)), file_(file) {}
+
+int YamlReader::line() const {
+  const YAML::Mark mark = node_.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::string YamlReader::key_path(const char* key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + key;
+}
+
+void YamlReader::fail(const std::string& message) const {
+  throw SceneError(located_message(file_, line(), path_, message));
+}
+
+void YamlReader::fail(const char* key, const std::string& message) const {
+  int where = line();
+  if (node_.IsMap() && node_[key].IsDefined()) {
+    const YAML::Mark mark = node_[key].Mark();
+    if (mark.line >= 0) where = mark.line + 1;
+  }
+  throw SceneError(located_message(file_, where, key_path(key), message));
+}
+
+void YamlReader::expect_map() const {
+  if (!node_.IsMap()) fail("expected a mapping of keys to values");
+}
+
+void YamlReader::expect_sequence() const {
+  if (!node_.IsSequence()) fail("expected a list (YAML sequence)");
+}
+
+void YamlReader::allow_only(std::initializer_list<const char*> allowed) const {
+  expect_map();
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string message = "unknown key";
+    const std::string suggestion = closest_word(key, allowed);
+    if (!suggestion.empty()) {
+      message += "; did you mean '" + suggestion + "'?";
+    } else {
+      message += "; allowed here:";
+      for (const char* a : allowed) message += std::string(" ") + a;
+    }
+    const YAML::Mark mark = entry.first.Mark();
+    throw SceneError(located_message(file_, mark.line >= 0 ? mark.line + 1 : line(),
+                                     key_path(key.c_str()), message));
+  }
+}
+
+YamlReader YamlReader::child(const char* key) const {
+  expect_map();
+  if (!has(key)) fail(key, "required key is missing");
+  return YamlReader(node_[key], key_path(key), file_);
+}
+
+YamlReader YamlReader::at(std::size_t index) const {
+  return YamlReader(node_[index], path_ + "[" + std::to_string(index) + "]", file_);
+}
+
+double YamlReader::as_number() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  double value;
+  if (!YAML::convert<double>::decode(node_, value) || !std::isfinite(value)) {
+    fail("expected a finite number, got '" + node_.Scalar() + "'");
+  }
+  return value;
+}
+
+double YamlReader::number(const char* key) const { return child(key).as_number(); }
+
+double YamlReader::number(const char* key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+double YamlReader::positive(const char* key) const {
+  const double v = number(key);
+  if (!(v > 0.0)) fail(key, "must be positive, got " + node_[key].Scalar());
+  return v;
+}
+
+double YamlReader::positive(const char* key, double fallback) const {
+  return has(key) ? positive(key) : fallback;
+}
+
+double YamlReader::non_negative(const char* key, double fallback) const {
+  if (!has(key)) return fallback;
+  const double v = number(key);
+  if (v < 0.0) fail(key, "must not be negative, got " + node_[key].Scalar());
+  return v;
+}
+
+long long YamlReader::integer(const char* key, long long fallback) const {
+  if (!has(key)) return fallback;
+  const YamlReader c = child(key);
+  long long value;
+  if (!c.node_.IsScalar() || !YAML::convert<long long>::decode(c.node_, value)) {
+    c.fail("expected a whole number");
+  }
+  return value;
+}
+
+bool YamlReader::boolean(const char* key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const YamlReader c = child(key);
+  bool value;
+  if (!c.node_.IsScalar() || !YAML::convert<bool>::decode(c.node_, value)) {
+    c.fail("expected true or false");
+  }
+  return value;
+}
+
+std::string YamlReader::text(const char* key) const {
+  const YamlReader c = child(key);
+  if (!c.node_.IsScalar()) c.fail("expected a single value");
+  return c.node_.Scalar();
+}
+
+std::string YamlReader::text(const char* key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+Vec3 YamlReader::vec3(const char* key) const {
+  const YamlReader c = child(key);
+  if (!c.node_.IsSequence() || c.node_.size() != 3) c.fail("expected three numbers [x, y, z]");
+  return {c.at(0).as_number(), c.at(1).as_number(), c.at(2).as_number()};
+}
+
+Vec3 YamlReader::vec3(const char* key, const Vec3& fallback) const {
+  return has(key) ? vec3(key) : fallback;
+}
+
+}  // namespace clod

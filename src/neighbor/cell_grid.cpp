@@ -1,0 +1,95 @@
+#include "neighbor/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clod {
+
+void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, double min_cell_size) {
+  const std::size_t n = positions.size();
+  Vec3 lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = domain.periodic[a] ? domain.min[a] : 0.0;
+    hi[a] = domain.periodic[a] ? domain.max[a] : 0.0;
+  }
+  bool first = true;
+  for (const Vec3& x : positions) {
+    for (int a = 0; a < 3; ++a) {
+      if (domain.periodic[a]) continue;
+      lo[a] = first ? x[a] : std::min(lo[a], x[a]);
+      hi[a] = first ? x[a] : std::max(hi[a], x[a]);
+    }
+    first = false;
+  }
+  // Keep the cell count proportional to the particle count even when a few particles fly far.
+  double size = min_cell_size;
+  const double max_cells = 8.0 * static_cast<double>(n) + 1000.0;
+  for (;;) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = hi[a] - lo[a];
+      dims_[a] = domain.periodic[a] ? std::max(1, static_cast<int>(std::floor(extent / size)))
+                                    : static_cast<int>(std::floor(extent / size)) + 1;
+      total *= dims_[a];
+    }
+    if (total <= max_cells) break;
+    size *= std::cbrt(total / max_cells) * 1.01;
+  }
+  for (int a = 0; a < 3; ++a) {
+    periodic_[a] = domain.periodic[a];
+    origin_[a] = lo[a];
+    // Periodic cells tile the box exactly; open axes use the requested size.
+    inv_size_[a] = domain.periodic[a] ? dims_[a] / (hi[a] - lo[a]) : 1.0 / size;
+  }
+
+  const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      c[a] = std::clamp(static_cast<int>((positions[i][a] - origin_[a]) * inv_size_[a]), 0,
+                        dims_[a] - 1);
+    }
+    const auto cell = static_cast<std::uint32_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
+    cell_of_[i] = cell;
+    ++cell_start_[cell + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void CellGrid::neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  const int cx = static_cast<int>(cell % static_cast<std::uint32_t>(dims_[0]));
+  const int cy = static_cast<int>((cell / static_cast<std::uint32_t>(dims_[0])) %
+                                  static_cast<std::uint32_t>(dims_[1]));
+  const int cz = static_cast<int>(cell / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
+  const int centre[3] = {cx, cy, cz};
+  int choices[3][3];
+  int counts[3];
+  for (int a = 0; a < 3; ++a) {
+    counts[a] = 0;
+    for (int d = -1; d <= 1; ++d) {
+      int c = centre[a] + d;
+      if (periodic_[a]) {
+        c = (c + dims_[a]) % dims_[a];
+      } else if (c < 0 || c >= dims_[a]) {
+        continue;
+      }
+      bool seen = false;
+      for (int k = 0; k < counts[a]; ++k) seen = seen || choices[a][k] == c;
+      if (!seen) choices[a][counts[a]++] = c;
+    }
+  }
+  for (int iz = 0; iz < counts[2]; ++iz)
+    for (int iy = 0; iy < counts[1]; ++iy)
+      for (int ix = 0; ix < counts[0]; ++ix)
+        out.push_back(static_cast<std::uint32_t>(
+            (choices[2][iz] * dims_[1] + choices[1][iy]) * dims_[0] + choices[0][ix]));
+  std::sort(out.begin(), out.end());
+}
+
+}  // namespace clod

@@ -1,0 +1,51 @@
+#pragma once
+// Verlet half list with a skin, in CSR form, and the contact history aligned with its pairs.
+// Each pair (i, j) is stored once, in the row of the lower slot i. A transposed index (the
+// pairs in which a particle is j) lets forces be gathered per particle in a fixed order, so the
+// result does not depend on the number of threads.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "contact/contact_history.hpp"
+#include "math/vec3.hpp"
+#include "neighbor/cell_grid.hpp"
+#include "neighbor/domain.hpp"
+
+namespace clod {
+
+class NeighborList {
+ public:
+  /// Rebuilds the pairs closer than R_i + R_j + `extra_range` (skin + cohesive range).
+  /// `old_slot[k]` is the slot particle k had when the previous list was built (or kNewSlot),
+  /// so that contact history follows the particles through reordering and removal.
+  void build(std::span<const Vec3> positions, std::span<const double> radius, const Domain& domain,
+             double extra_range, double cell_size, std::span<const std::size_t> old_slot);
+
+  static constexpr std::size_t kNewSlot = static_cast<std::size_t>(-1);
+
+  std::size_t pair_count() const { return partner_.size(); }
+  std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
+  std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
+  std::uint32_t partner(std::size_t pair) const { return partner_[pair]; }
+  /// Pairs in which particle j is the partner (the second particle).
+  std::span<const std::uint32_t> incoming(std::size_t j) const {
+    return {incoming_pair_.data() + incoming_offsets_[j],
+            incoming_pair_.data() + incoming_offsets_[j + 1]};
+  }
+  std::vector<ContactHistory>& history() { return history_; }
+  const std::vector<ContactHistory>& history() const { return history_; }
+  const CellGrid& grid() const { return grid_; }
+  std::size_t builds() const { return builds_; }
+
+ private:
+  CellGrid grid_;
+  std::vector<std::size_t> offsets_{0};
+  std::vector<std::uint32_t> partner_;
+  std::vector<ContactHistory> history_;
+  std::vector<std::size_t> incoming_offsets_{0};
+  std::vector<std::uint32_t> incoming_pair_;
+  std::size_t builds_ = 0;
+};
+
+}  // namespace clod

@@ -1,0 +1,90 @@
+#pragma once
+// Simulation: the particles, what they touch, and the step that advances them.
+//   step: kick + drift -> (rebuild if a particle moved > skin/2) -> forces -> kick
+//   forces: pair contacts (one thread per row, results per pair) -> gather per particle in a
+//           fixed order -> wall contacts per particle
+// Every phase is timed into `timers`.
+#include <cstdint>
+#include <vector>
+
+#include "contact/contact_history.hpp"
+#include "contact/material_table.hpp"
+#include "geometry/plane_wall.hpp"
+#include "neighbor/domain.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particles.hpp"
+#include "solver/phase_timers.hpp"
+
+namespace clod {
+
+struct SimulationSettings {
+  double time_step = 1e-6;     ///< s
+  Vec3 gravity{0, 0, -9.81};   ///< m/s^2
+  double skin = 0.0;           ///< neighbour skin (m); 0 = 10 % of the smallest radius
+  int sort_every = 20;         ///< spatially sort particles every this many rebuilds
+};
+
+class Simulation {
+ public:
+  Simulation(MaterialTable materials, Domain domain, std::vector<PlaneWall> walls,
+             SimulationSettings settings);
+
+  /// Adds a particle; it joins the contact search at the next rebuild (at once before start).
+  std::size_t add_particle(const ParticleSpec& spec);
+
+  /// Builds the neighbour list and the initial forces. Called by the first step if needed.
+  void initialize();
+  /// Advances one time step.
+  void step();
+
+  double time() const { return time_; }
+  std::int64_t step_index() const { return step_; }
+  const SimulationSettings& settings() const { return settings_; }
+  double skin() const { return skin_; }
+  const Particles& particles() const { return particles_; }
+  Particles& particles() { return particles_; }
+  const MaterialTable& materials() const { return materials_; }
+  const Domain& domain() const { return domain_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const PhaseTimers& timers() const { return timers_; }
+  PhaseTimers& timers() { return timers_; }
+  std::size_t lost_particles() const { return lost_; }
+
+  /// Number of particle-particle and particle-wall contacts acting now.
+  std::size_t active_pair_contacts() const;
+  std::size_t active_wall_contacts() const;
+  /// Translational plus rotational kinetic energy (J).
+  double kinetic_energy() const;
+  /// Total contact force the particles exert on the walls of one scene wall group (N).
+  Vec3 wall_group_force(int group) const;
+
+ private:
+  void rebuild();
+  bool needs_rebuild() const;
+  void compute_forces(double history_dt);
+  void compute_pair_forces(double history_dt);
+  void gather_pair_forces();
+  void compute_wall_forces(double history_dt);
+
+  Particles particles_;
+  MaterialTable materials_;
+  Domain domain_;
+  std::vector<PlaneWall> walls_;
+  SimulationSettings settings_;
+  NeighborList neighbors_;
+  PhaseTimers timers_;
+
+  double skin_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t step_ = 0;
+  bool initialized_ = false;
+  bool pending_insertions_ = false;
+  std::size_t lost_ = 0;
+  std::vector<Vec3> reference_position_;      // positions at the last rebuild
+  std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
+  std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
+  std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;  // per neighbour pair
+};
+
+}  // namespace clod

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per tested module; tests/validation holds the physics against closed forms.
+function(clod_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE clod_io GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             CLOD_BINARY="$<TARGET_FILE:clod>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+clod_test(contact_tests
+  contact/normal_jkr_test.cpp
+  contact/contact_law_test.cpp
+  contact/material_table_test.cpp
+)
+clod_test(validation_tests
+  validation/hertz_impact_test.cpp
+  validation/restitution_test.cpp
+  validation/jkr_pull_test.cpp
+)
+clod_test(neighbor_tests
+  neighbor/neighbor_list_test.cpp
+)
+clod_test(solver_tests
+  solver/determinism_test.cpp
+)
+clod_test(io_tests
+  io/scene_errors_test.cpp
+  io/run_command_test.cpp
+)
+add_dependencies(io_tests clod)
+
+if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt AND TARGET clod_doe)
+  add_subdirectory(doe)
+endif()

@@ -1,0 +1,126 @@
+// Bad scenes fail with a message naming the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/scene_builder.hpp"
+#include "io/scene_error.hpp"
+#include "io/scene_spec.hpp"
+
+namespace clod {
+namespace {
+
+const std::string kGood = R"(simulation: {time_step: 1.0e-7, end_time: 2.0e-4, gravity: [0, 0, 0]}
+materials:
+  glass: {density: 2500, shear_modulus: 2.6e10, poisson: 0.25}
+interactions:
+  - {materials: [glass, glass], restitution: 0.5, static_friction: 0.3, rolling_friction: 0.0, surface_energy: 0.0}
+particles:
+  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}
+  - {material: glass, radius: 0.005, position: [0.01001, 0, 0], velocity: [-0.5, 0, 0]}
+output: {interval: 1.0e-6, particles_csv: true}
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    const SceneSpec scene = parse_scene(text, "bad.yaml", sets);
+    build_scene(scene);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneErrors, GoodSceneBuilds) {
+  const SceneSpec scene = parse_scene(kGood, "good.yaml");
+  const BuiltScene built = build_scene(scene);
+  EXPECT_EQ(built.simulation->particles().size(), 2u);
+  EXPECT_DOUBLE_EQ(built.time_step, 1e-7);
+}
+
+TEST(SceneErrors, UnknownKeySuggestsTheClosest) {
+  const std::string e = error_of(replace(kGood, "static_friction", "static_fricton"));
+  EXPECT_NE(e.find("bad.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("static_fricton"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'static_friction'"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, WrongType) {
+  const std::string e = error_of(replace(kGood, "density: 2500", "density: heavy"));
+  EXPECT_NE(e.find("bad.yaml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("materials.glass.density"), std::string::npos) << e;
+  EXPECT_NE(e.find("number"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, NegativeRadius) {
+  const std::string e = error_of(replace(kGood, "radius: 0.005, position: [0, 0, 0]", "radius: -0.005, position: [0, 0, 0]"));
+  EXPECT_NE(e.find("bad.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("particles[0].radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("positive"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, UnknownMaterial) {
+  const std::string e = error_of(replace(kGood, "{material: glass, radius: 0.005, position: [0, 0, 0]", "{material: sand, radius: 0.005, position: [0, 0, 0]"));
+  EXPECT_NE(e.find("bad.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown material 'sand'"), std::string::npos) << e;
+  EXPECT_NE(e.find("glass"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, PairWithoutInteraction) {
+  const std::string text = replace(kGood, "  glass: {density", "  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.3}\n  glass: {density") +
+                           "walls:\n  - {type: plane, point: [0, 0, -0.005], normal: [0, 0, 1], material: steel}\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("[glass, steel]"), std::string::npos) << e;
+  EXPECT_NE(e.find("interactions"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, TimeStepAboveStableLimitIsRefusedUnlessAllowed) {
+  const std::string big = replace(kGood, "time_step: 1.0e-7", "time_step: 3.0e-6");
+  const std::string e = error_of(big);
+  EXPECT_NE(e.find("simulation.time_step"), std::string::npos) << e;
+  EXPECT_NE(e.find("Rayleigh"), std::string::npos) << e;
+  EXPECT_EQ(error_of(big, {"simulation.allow_large_time_step=true"}), "");
+}
+
+TEST(SceneErrors, AutoTimeStepIsTwentyPercentOfRayleigh) {
+  const SceneSpec scene = parse_scene(replace(kGood, "time_step: 1.0e-7", "time_step: auto"), "auto.yaml");
+  const BuiltScene built = build_scene(scene);
+  EXPECT_NEAR(built.time_step / built.rayleigh_time, 0.2, 1e-12);
+  // T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) for R = 5 mm glass
+  EXPECT_NEAR(built.rayleigh_time, M_PI * 0.005 * std::sqrt(2500 / 2.6e10) / (0.1631 * 0.25 + 0.8766), 1e-15);
+}
+
+TEST(SceneErrors, OverridesApplyAndAreChecked) {
+  const SceneSpec scene = parse_scene(kGood, "good.yaml", {"simulation.end_time=0.5", "particles.1.radius=0.004"});
+  EXPECT_DOUBLE_EQ(scene.simulation.end_time, 0.5);
+  EXPECT_DOUBLE_EQ(scene.particles[1].radius, 0.004);
+  EXPECT_NE(error_of(kGood, {"particles.7.radius=1"}).find("--set"), std::string::npos);
+}
+
+TEST(SceneErrors, MissingCsvFileNamesThePath) {
+  const std::string e = error_of(replace(kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+                                         "  - {csv: no_such_bed.csv}"));
+  EXPECT_NE(e.find("no_such_bed.csv"), std::string::npos) << e;
+  EXPECT_NE(e.find("particles[0].csv"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, BoxThatCannotHoldItsParticles) {
+  const std::string e = error_of(replace(kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+                                         "  - {box: {min: [1, 1, 1], max: [1.03, 1.03, 1.03]}, count: 500, material: glass, radius: 0.005}"));
+  EXPECT_NE(e.find("could place only"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, YamlSyntaxErrorHasALine) {
+  const std::string e = error_of(replace(kGood, "gravity: [0, 0, 0]}", "gravity: [0, 0, 0]"));
+  EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("YAML syntax"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace clod

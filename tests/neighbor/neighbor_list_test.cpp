@@ -1,0 +1,125 @@
+// The Verlet list finds exactly the pairs within range (periodic images included), and
+// contact history follows particles through reordering.
+#include "neighbor/neighbor_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <set>
+
+namespace clod {
+namespace {
+
+struct Cloud {
+  std::vector<Vec3> x;
+  std::vector<double> r;
+};
+
+Cloud random_cloud(std::size_t n, const Domain& d, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x.push_back({d.min.x + u(rng) * d.length(0), d.min.y + u(rng) * d.length(1), d.min.z + u(rng) * d.length(2)});
+    c.r.push_back(0.8e-3 + 0.4e-3 * u(rng));
+  }
+  return c;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force(const Cloud& c, const Domain& d, double extra) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i < c.x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < c.x.size(); ++j) {
+      const double reach = c.r[i] + c.r[j] + extra;
+      if (norm2(d.minimum_image(c.x[i] - c.x[j])) < reach * reach) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> listed(const NeighborList& list, std::size_t n) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
+      pairs.insert({static_cast<std::uint32_t>(i), list.partner(k)});
+  return pairs;
+}
+
+class NeighborListVsBruteForce : public ::testing::TestWithParam<std::array<bool, 3>> {};
+
+TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
+  Domain d;
+  d.bounded = true;
+  d.min = {0, 0, 0};
+  d.max = {0.02, 0.012, 0.015};
+  d.periodic = GetParam();
+  const Cloud c = random_cloud(3000, d, 7);
+  const double extra = 0.3e-3;
+  NeighborList list;
+  list.build(c.x, c.r, d, extra, 2 * 1.2e-3 + extra, {});
+  const auto expected = brute_force(c, d, extra);
+  EXPECT_EQ(listed(list, c.x.size()), expected);
+  EXPECT_GT(expected.size(), 1000u);
+  // The transposed index holds every pair once, under its partner.
+  std::size_t incoming = 0;
+  for (std::size_t j = 0; j < c.x.size(); ++j) {
+    for (std::uint32_t k : list.incoming(j)) EXPECT_EQ(list.partner(k), j);
+    incoming += list.incoming(j).size();
+  }
+  EXPECT_EQ(incoming, list.pair_count());
+}
+
+INSTANTIATE_TEST_SUITE_P(Periodicity, NeighborListVsBruteForce,
+                         ::testing::Values(std::array<bool, 3>{false, false, false},
+                                           std::array<bool, 3>{true, true, false},
+                                           std::array<bool, 3>{true, true, true}));
+
+TEST(NeighborList, ThinPeriodicBoxWithFewCellsHasNoDuplicatePairs) {
+  Domain d;
+  d.bounded = true;
+  d.min = {0, 0, 0};
+  d.max = {0.006, 0.006, 0.05};  // two cells across x and y
+  d.periodic = {true, true, false};
+  const Cloud c = random_cloud(300, d, 3);
+  NeighborList list;
+  list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, {});
+  EXPECT_EQ(listed(list, c.x.size()).size(), list.pair_count());
+  EXPECT_EQ(listed(list, c.x.size()), brute_force(c, d, 0.2e-3));
+}
+
+TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
+  Domain d;
+  const Cloud c = random_cloud(500, {true, {0, 0, 0}, {0.01, 0.01, 0.01}, {}}, 11);
+  NeighborList list;
+  list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, {});
+  // Label every pair's history with the pair's identity (slot i, slot j).
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
+      list.history()[k] = {{static_cast<double>(i), static_cast<double>(list.partner(k)), 0}, {}, 1.0};
+  // Reverse the slots: new slot s holds old slot n-1-s, so every pair's orientation flips.
+  const std::size_t n = c.x.size();
+  std::vector<std::size_t> old_slot(n);
+  Cloud reversed;
+  for (std::size_t s = 0; s < n; ++s) {
+    old_slot[s] = n - 1 - s;
+    reversed.x.push_back(c.x[n - 1 - s]);
+    reversed.r.push_back(c.r[n - 1 - s]);
+  }
+  list.build(reversed.x, reversed.r, d, 0.2e-3, 2.6e-3, old_slot);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      const ContactHistory& h = list.history()[k];
+      const double oi = static_cast<double>(old_slot[i]), oj = static_cast<double>(old_slot[list.partner(k)]);
+      // Stored as (lower old slot, higher old slot), seen now from the other side: negated.
+      EXPECT_EQ(h.tangential.x, -std::min(oi, oj));
+      EXPECT_EQ(h.tangential.y, -std::max(oi, oj));
+      EXPECT_EQ(h.bonded, 1.0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 100u);
+}
+
+}  // namespace
+}  // namespace clod

@@ -1,0 +1,80 @@
+// Results do not depend on the thread count: a cohesive, frictional, rolling granular flow run
+// with 1 and with 2 threads ends in bit-identical states (forces are computed per pair and
+// gathered per particle in a fixed order; wall sums go over fixed blocks).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "particles/box_fill.hpp"
+#include "support/two_body.hpp"
+
+namespace clod {
+namespace {
+
+std::unique_ptr<Simulation> falling_bed() {
+  Interaction in;
+  in.restitution = 0.4;
+  in.static_friction = 0.5;
+  in.rolling_friction = 0.2;
+  in.surface_energy = 0.14;
+  Domain d;
+  d.bounded = true;
+  d.min = {0, 0, -0.01};
+  d.max = {0.03, 0.03, 0.2};
+  d.periodic = {true, true, false};
+  std::vector<PlaneWall> walls{{{0, 0, 0}, {0, 0, 1}, 0, 0, {}}};
+  auto sim = test::make_simulation({test::soil()}, in, walls, 2e-5, {0, 0, -9.81}, d);
+  BoxFillRequest fill;
+  fill.min = {0, 0, 0};
+  fill.max = {0.03, 0.03, 0.06};
+  fill.count = 4000;
+  fill.size = {SizeDistribution::Kind::kUniformRadius, 0, 0.8e-3, 1.2e-3};
+  fill.seed = 5;
+  const BoxFillResult placed = fill_box(fill, {}, {});
+  for (std::size_t k = 0; k < placed.centres.size(); ++k) {
+    sim->add_particle(test::sphere(placed.centres[k], placed.radii[k], {0.1, -0.05, -0.5}));
+  }
+  return sim;
+}
+
+std::vector<double> state(const Simulation& sim) {
+  std::vector<double> out;
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+      out.insert(out.end(), {v->x, v->y, v->z});
+    }
+    out.push_back(static_cast<double>(p.id[i]));
+  }
+  return out;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+  const int saved = omp_get_max_threads();
+  std::vector<std::vector<double>> states;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    auto sim = falling_bed();
+    for (int s = 0; s < 400; ++s) sim->step();
+    EXPECT_GT(sim->active_pair_contacts(), 500u);
+    EXPECT_GT(sim->neighbors().builds(), 2u);
+    states.push_back(state(*sim));
+  }
+  omp_set_num_threads(saved);
+  ASSERT_EQ(states[0].size(), states[1].size());
+  EXPECT_EQ(std::memcmp(states[0].data(), states[1].data(), states[0].size() * sizeof(double)), 0);
+}
+
+TEST(Determinism, SameSeedSameRun) {
+  auto a = falling_bed();
+  auto b = falling_bed();
+  for (int s = 0; s < 100; ++s) {
+    a->step();
+    b->step();
+  }
+  EXPECT_EQ(state(*a), state(*b));
+}
+
+}  // namespace
+}  // namespace clod
