@@ -40,8 +40,8 @@ std::string utc_now() {
 }
 
 nlohmann::json timers_json(const PhaseTimers& t) {
-  return {{"neighbor", t.neighbor}, {"pair_forces", t.pair_forces}, {"gather", t.gather},
-          {"walls", t.walls},       {"integrate", t.integrate},     {"output", t.output}};
+  return {{"neighbor", t.neighbor},   {"pair_forces", t.pair_forces}, {"reduce", t.reduce},
+          {"integrate", t.integrate}, {"output", t.output}};
 }
 
 nlohmann::json state_json(const Simulation& sim) {

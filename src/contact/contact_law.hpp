@@ -65,23 +65,28 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     elastic = hertz_force(p.e_star, c.r_eff, contact_radius);
     load = elastic;
   } else {
-    contact_radius = jkr_contact_radius(c.overlap, c.r_eff, p.e_star, p.surface_energy);
-    elastic = jkr_force_of_radius(contact_radius, c.r_eff, p.e_star, p.surface_energy);
+    // Eq. 3 through s = sqrt(a): F = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) s^3.
+    const double s = jkr_sqrt_contact_radius(c.r_eff * p.jkr_root_coef, c.r_eff * c.overlap);
+    contact_radius = s * s;
+    elastic = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff) -
+              p.jkr_adhesion_coef * s * s * s;
     load = std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
   }
 
   // 2. Normal damping (may make the total slightly attractive at the end of an impact, on purpose).
   const double s_n = normal_stiffness(p.e_star, contact_radius);
   const double v_n = dot(c.v_rel, n);
-  const double normal_force = elastic - damping_coefficient(p.beta, s_n, c.m_eff) * v_n;
+  const double eta_n = damping_coefficient(p.beta, s_n, c.m_eff);
+  const double normal_force = elastic - eta_n * v_n;
 
   // 3. Tangential spring, damping and Coulomb limit.
   const Vec3 v_t = c.v_rel - v_n * n;
   history.tangential = rotate_into_tangent_plane(history.tangential, n);
   const double s_t = tangential_stiffness(p.g_star, contact_radius);
-  const Vec3 tangential =
-      mindlin_tangential_force(history.tangential, v_t, dt, s_t,
-                               damping_coefficient(p.beta, s_t, c.m_eff), p.friction * load);
+  // eta_t = -2 sqrt(5/6) beta sqrt(S_t m*) = eta_n sqrt(S_t / S_n)
+  const Vec3 tangential = mindlin_tangential_force(history.tangential, v_t, dt, s_t,
+                                                   eta_n * p.tangential_damping_ratio,
+                                                   p.friction * load);
   out.force = normal_force * n + tangential;
   const Vec3 n_cross_t = cross(n, tangential);
   out.torque_i = -c.arm_i * n_cross_t;

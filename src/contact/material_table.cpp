@@ -29,6 +29,9 @@ PairParams make_pair_params(const Material& a, const Material& b, const Interact
   p.surface_energy = in.surface_energy;
   p.rolling = in.rolling;
   p.cohesion = in.surface_energy > 0.0 ? in.cohesion : CohesionModel::kNone;
+  p.tangential_damping_ratio = std::sqrt(4.0 * p.g_star / p.e_star);
+  p.jkr_root_coef = std::sqrt(4.0 * M_PI * p.surface_energy / p.e_star);
+  p.jkr_adhesion_coef = 4.0 * std::sqrt(M_PI * p.surface_energy * p.e_star);
   if (p.cohesion != CohesionModel::kNone) {
     // |delta_c|^3 = K^3 gamma^2 R* / E*^2
     const double k = kJkrCriticalGapFactor;

@@ -15,6 +15,7 @@
 // curve; on the stable branch the force when the contact breaks at delta_c is -1.83 pi gamma R*.
 #include <cmath>
 
+#include "math/fast_math.hpp"
 #include "math/hd.hpp"
 
 namespace clod {
@@ -45,19 +46,17 @@ inline const double kJkrCriticalGapFactor = [] {
   return std::sqrt(4.0 * M_PI) * std::pow(k_pi, 1.0 / 6.0) - std::pow(k_pi, 2.0 / 3.0);
 }();
 
-/// Contact radius a >= 0 on the stable branch for an overlap delta >= delta_min.
-/// With s = sqrt(a), Eq. 4 is the depressed quartic s^4 - p s - q = 0 (p = R* sqrt(4 pi gamma/E*),
-/// q = R* delta). Ferrari: with m the largest root of the resolvent cubic m^3 + q m - p^2/8 = 0,
-/// the largest root is s = (sqrt(2m) + sqrt(2p/sqrt(2m) - 2m)) / 2. One Newton step polishes it.
-CLOD_HD double jkr_contact_radius(double overlap, double r_eff, double e_star, double gamma) {
-  const double p = r_eff * std::sqrt(4.0 * M_PI * gamma / e_star);
-  const double q = r_eff * overlap;
+/// sqrt(a) on the stable branch. With s = sqrt(a), Eq. 4 is the depressed quartic
+/// s^4 - p s - q = 0, p = R* sqrt(4 pi gamma / E*), q = R* delta (valid for delta >= delta_min).
+/// Ferrari: with m the largest root of the resolvent cubic m^3 + q m - p^2/8 = 0, the largest
+/// root is s = (sqrt(2m) + sqrt(2p/sqrt(2m) - 2m)) / 2. One Newton step polishes it.
+CLOD_HD double jkr_sqrt_contact_radius(double p, double q) {
   const double half_r = p * p / 16.0;  // half of the cubic's constant term p^2/8
   const double q3 = q / 3.0;
   const double disc = half_r * half_r + q3 * q3 * q3;
   double m;
   if (disc >= 0.0) {
-    const double u = std::cbrt(half_r + std::sqrt(disc));
+    const double u = cbrt_positive(half_r + std::sqrt(disc));
     m = u - q3 / u;
   } else {  // q < 0: three real roots, take the largest (trigonometric form)
     const double r = std::sqrt(-q3);
@@ -67,6 +66,12 @@ CLOD_HD double jkr_contact_radius(double overlap, double r_eff, double e_star, d
   double s = 0.5 * (w + std::sqrt(std::fmax(2.0 * p / w - 2.0 * m, 0.0)));
   const double slope = 4.0 * s * s * s - p;
   if (slope > 0.0) s -= (s * s * s * s - p * s - q) / slope;
+  return s;
+}
+
+/// Contact radius a >= 0 on the stable branch for an overlap delta >= delta_min.
+CLOD_HD double jkr_contact_radius(double overlap, double r_eff, double e_star, double gamma) {
+  const double s = jkr_sqrt_contact_radius(r_eff * std::sqrt(4.0 * M_PI * gamma / e_star), r_eff * overlap);
   return s * s;
 }
 

@@ -41,6 +41,12 @@ struct PairParams {
   /// Derived (set by make_pair_params): |delta_c|^3 / R* (m^2), so the hot loop tests the end of
   /// the cohesive range as -delta^3 > jkr_range_coef R* without a cube root.
   double jkr_range_coef = 0.0;
+  /// Derived: sqrt(4 pi gamma / E*) (m^-1/2), so the JKR quartic's p = R* jkr_root_coef.
+  double jkr_root_coef = 0.0;
+  /// Derived: 4 sqrt(pi gamma E*) (N m^-3/2), the adhesive term of Eq. 3.
+  double jkr_adhesion_coef = 0.0;
+  /// Derived: sqrt(S_t / S_n) = sqrt(4 G* / E*), so tangential damping reuses the normal sqrt.
+  double tangential_damping_ratio = 0.0;
 };
 
 }  // namespace clod

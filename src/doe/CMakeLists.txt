@@ -24,3 +24,10 @@ add_library(clod_doe STATIC
 )
 target_include_directories(clod_doe PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(clod_doe PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# GCC 12 reports false -Wmaybe-uninitialized positives inside its own AVX-512
+# intrinsics (_mm512_undefined_pd, GCC bug 105593, fixed in GCC 13) when Eigen
+# reductions are compiled with -march=native on AVX-512 machines. PUBLIC so that
+# code including these headers (tests, `clod doe`) builds with -Werror too.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(clod_doe PUBLIC -Wno-maybe-uninitialized)
+endif()

@@ -6,7 +6,9 @@
 
 namespace clod::doe {
 
-int box_behnken_default_centre_points(int k) { return k <= 4 ? 3 : 6; }
+int box_behnken_default_centre_points(int k) {
+  return k <= 4 ? 3 : 6;
+}
 
 std::vector<std::vector<int>> box_behnken_blocks(int k) {
   if (k >= 3 && k <= 5) {
@@ -38,7 +40,8 @@ Design box_behnken(int k, int centre_points, const std::vector<std::string>& nam
     const int m = static_cast<int>(b.size());
     for (int i = 0; i < (1 << m); ++i, ++row) {
       // First factor of the block alternates fastest (standard order).
-      for (int j = 0; j < m; ++j) coded(row, b[static_cast<std::size_t>(j)]) = ((i >> j) & 1) ? 1.0 : -1.0;
+      for (int j = 0; j < m; ++j)
+        coded(row, b[static_cast<std::size_t>(j)]) = ((i >> j) & 1) ? 1.0 : -1.0;
       types.push_back(PointType::edge);
     }
   }

@@ -103,7 +103,8 @@ std::string normalise_minus(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (i + 2 < s.size() && static_cast<unsigned char>(s[i]) == 0xE2 &&
-        static_cast<unsigned char>(s[i + 1]) == 0x88 && static_cast<unsigned char>(s[i + 2]) == 0x92) {
+        static_cast<unsigned char>(s[i + 1]) == 0x88 &&
+        static_cast<unsigned char>(s[i + 2]) == 0x92) {
       out += '-';
       i += 2;
     } else {

@@ -125,7 +125,8 @@ std::string format_equation(const Polynomial& poly, const std::string& response,
   s << response << " =";
   bool first = true;
   for (const auto& m : poly.monomials) {
-    const bool constant = std::all_of(m.powers.begin(), m.powers.end(), [](int p) { return p == 0; });
+    const bool constant =
+        std::all_of(m.powers.begin(), m.powers.end(), [](int p) { return p == 0; });
     const double c = m.coefficient;
     if (first) {
       s << ' ' << (c < 0 ? "-" : "") << format_value(std::fabs(c), decimals);

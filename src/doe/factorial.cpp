@@ -143,8 +143,8 @@ Design fractional_factorial_with(int k, const std::vector<std::string>& generato
                   factor_letter(k - 1) + ")");
     }
     if (last.mask >> base) {
-      throw Error("fractional factorial: generator '" + g +
-                  "' may use only the base factors A.." + factor_letter(base - 1));
+      throw Error("fractional factorial: generator '" + g + "' may use only the base factors A.." +
+                  factor_letter(base - 1));
     }
   }
   for (std::size_t a = 0; a < gens.size(); ++a) {

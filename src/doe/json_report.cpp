@@ -40,8 +40,8 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const std::vector<Factor
   j["pure_error"] = a.pure_error ? row_json(*a.pure_error) : nlohmann::ordered_json();
   j["r2"] = a.r2;
   j["r2_adjusted"] = a.r2_adjusted;
-  j["r2_predicted"] = a.r2_predicted ? nlohmann::ordered_json(*a.r2_predicted)
-                                     : nlohmann::ordered_json();
+  j["r2_predicted"] =
+      a.r2_predicted ? nlohmann::ordered_json(*a.r2_predicted) : nlohmann::ordered_json();
   nlohmann::ordered_json c = nlohmann::ordered_json::object();
   const auto names = term_names(spec);
   c["1"] = a.fit.ls.coefficients[0];

@@ -125,10 +125,9 @@ TargetSearch solve_for_target(const std::function<double(const Eigen::VectorXd&)
     }
     if (miss <= opt.tolerance) accepted.push_back(TargetSolution{c, pred, distance(c)});
   }
-  std::stable_sort(accepted.begin(), accepted.end(),
-                   [](const TargetSolution& a, const TargetSolution& b) {
-                     return a.distance < b.distance;
-                   });
+  std::stable_sort(
+      accepted.begin(), accepted.end(),
+      [](const TargetSolution& a, const TargetSolution& b) { return a.distance < b.distance; });
   for (const auto& s : accepted) {
     if (static_cast<int>(out.solutions.size()) >= opt.max_solutions) break;
     bool distinct = true;

@@ -69,7 +69,8 @@ Design plackett_burman(int factors, int runs, const std::vector<std::string>& na
   }
   Eigen::MatrixXd coded(runs, factors);
   for (int r = 0; r < m; ++r) {
-    for (int j = 0; j < factors; ++j) coded(r, j) = g[static_cast<std::size_t>(((j - r) % m + m) % m)];
+    for (int j = 0; j < factors; ++j)
+      coded(r, j) = g[static_cast<std::size_t>(((j - r) % m + m) % m)];
   }
   coded.row(m).setConstant(-1.0);
   return make_design("plackett-burman", factor_names_or_default(names, factors), std::move(coded),

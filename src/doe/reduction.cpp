@@ -6,9 +6,8 @@
 
 namespace clod::doe {
 
-Reduction reduce_backward(const ModelSpec& spec, const Eigen::MatrixXd& x,
-                          const Eigen::VectorXd& y, const AnovaOptions& anova,
-                          const ReductionOptions& options) {
+Reduction reduce_backward(const ModelSpec& spec, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                          const AnovaOptions& anova, const ReductionOptions& options) {
   if (!(options.alpha > 0.0 && options.alpha < 1.0)) {
     throw Error("model reduction: alpha must lie between 0 and 1");
   }

@@ -39,8 +39,7 @@ struct Reduction {
   std::vector<RemovedTerm> removed;
 };
 
-Reduction reduce_backward(const ModelSpec& spec, const Eigen::MatrixXd& x,
-                          const Eigen::VectorXd& y, const AnovaOptions& anova = {},
-                          const ReductionOptions& options = {});
+Reduction reduce_backward(const ModelSpec& spec, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                          const AnovaOptions& anova = {}, const ReductionOptions& options = {});
 
 }  // namespace clod::doe

@@ -21,7 +21,8 @@ std::vector<std::string> anova_row(const AnovaRow& r, bool stars) {
 
 TextTable anova_table(const Analysis& a) {
   TextTable t;
-  t.header = {"Source", "Sum of Squares", "df", "Mean Square", "F-value", "p-value", "Significance"};
+  t.header = {"Source",  "Sum of Squares", "df",          "Mean Square",
+              "F-value", "p-value",        "Significance"};
   t.rows.push_back(anova_row(a.model, true));
   for (const auto& r : a.terms) t.rows.push_back(anova_row(r, true));
   t.rows.push_back(anova_row(a.residual, false));
@@ -115,7 +116,7 @@ TextTable solutions_table(const std::vector<TargetSolution>& solutions,
     std::vector<std::string> row{std::to_string(i + 1)};
     for (Eigen::Index j = 0; j < s.coded.size(); ++j) row.push_back(format_fixed(s.coded[j]));
     for (std::size_t j = 0; j < levels.size(); ++j) {
-      row.push_back(format_data(levels[j].to_actual(s.coded[static_cast<Eigen::Index>(j)])));
+      row.push_back(format_general(levels[j].to_actual(s.coded[static_cast<Eigen::Index>(j)])));
     }
     row.push_back(format_fixed(s.predicted));
     row.push_back(format_fixed(s.distance));

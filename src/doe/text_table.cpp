@@ -68,12 +68,21 @@ std::string format_fixed(double v, int decimals) {
   return s;
 }
 
-std::string format_p(double p) { return p < 1e-4 ? "< 0.0001" : format_fixed(p, 4); }
+std::string format_p(double p) {
+  return p < 1e-4 ? "< 0.0001" : format_fixed(p, 4);
+}
 
 std::string format_data(double v) {
   if (v == 0.0) return "0";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+std::string format_general(double v, int digits) {
+  if (v == 0.0) return "0";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 

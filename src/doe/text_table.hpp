@@ -28,6 +28,9 @@ std::string format_p(double p);
 // trailing zeros ("-1", "1.41421356237").
 std::string format_data(double v);
 
+// `digits` significant digits, no trailing zeros (actual factor levels).
+std::string format_general(double v, int digits = 6);
+
 // "**" for p < 0.01, "*" for p < 0.05, "" otherwise (the study's notation).
 std::string significance_stars(double p);
 

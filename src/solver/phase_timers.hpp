@@ -7,9 +7,8 @@ namespace clod {
 struct PhaseTimers {
   double neighbor = 0.0;     ///< rebuild checks, sorting, list builds (s)
   double pair_forces = 0.0;  ///< particle-particle contact law (s)
-  double gather = 0.0;       ///< deterministic per-particle reduction (s)
-  double walls = 0.0;        ///< particle-wall contacts (s)
-  double integrate = 0.0;    ///< velocity-Verlet kicks and drift (s)
+  double reduce = 0.0;       ///< per-particle sums, wall contacts and the closing half kick (s)
+  double integrate = 0.0;    ///< opening half kick, drift and the displacement check (s)
   double output = 0.0;       ///< writers (s)
 };
 

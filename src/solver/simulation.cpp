@@ -29,6 +29,7 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   const std::size_t slot =
       particles_.add(spec, materials_.material(spec.material).density, particles_.next_id());
   wall_history_.resize(particles_.size() * walls_.size());
+  if (initialized_) reference_position_.push_back(spec.position);  // joins at the next rebuild
   pending_insertions_ = true;
   return slot;
 }
@@ -42,29 +43,16 @@ void Simulation::initialize() {
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.1 * r_min;
   initialized_ = true;
   rebuild();
-  compute_forces(0.0);  // initial forces; contact history is not advanced
+  compute_forces(0.0, false);  // initial forces; contact history is not advanced
 }
 
-bool Simulation::needs_rebuild() const {
-  if (pending_insertions_) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  const std::size_t n = particles_.size();
-  const Vec3* x = particles_.position.data();
-  const Vec3* x0 = reference_position_.data();
-  double worst = 0.0;
-#pragma omp parallel for reduction(max : worst) schedule(static) if (n > kParallelMinimum)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d2 = norm2(x[i] - x0[i]);
-    // NaN compares false: map it to infinity so a broken state cannot hide.
-    worst = std::max(worst, d2 <= 1e300 ? d2 : 1e301);
-  }
-  if (worst > 1e300) {
+void Simulation::check_finite(double worst_displacement2) const {
+  if (worst_displacement2 > 1e300) {
     throw std::runtime_error("particle state became NaN or infinite at step " +
                              std::to_string(step_) + " (t = " + std::to_string(time_) +
                              " s): the time step is probably too large for these materials; "
                              "use simulation.time_step: auto or a smaller value");
   }
-  return worst > limit2;
 }
 
 void Simulation::rebuild() {
@@ -82,7 +70,8 @@ void Simulation::rebuild() {
   lost_ += n - order.size();
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
-  const double extra = skin_ + materials_.max_cohesive_gap(r_max);
+  cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
+  const double extra = skin_ + cohesive_gap_bound_;
   const double cell_size = 2.0 * r_max + extra;
   const bool sort = neighbors_.builds() % static_cast<std::size_t>(std::max(1, settings_.sort_every)) == 0;
   if (sort && !order.empty()) {
@@ -106,9 +95,8 @@ void Simulation::rebuild() {
   }
   // Particles inserted since the last build have no history in the old list.
   std::vector<std::size_t> old_slot(order);
-  const std::size_t previously_listed = reference_position_.size();
   for (std::size_t& s : old_slot) {
-    if (s >= previously_listed) s = NeighborList::kNewSlot;
+    if (s >= listed_count_) s = NeighborList::kNewSlot;
   }
   for (int a = 0; a < 3; ++a) {
     if (domain_.periodic[a] && domain_.length(a) < 2.0 * cell_size) {
@@ -119,17 +107,18 @@ void Simulation::rebuild() {
   }
   neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
   reference_position_ = particles_.position;
+  listed_count_ = particles_.size();
   pending_insertions_ = false;
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
+  pair_active_.assign(pairs, 0);
 }
 
-void Simulation::compute_forces(double history_dt) {
+void Simulation::compute_forces(double history_dt, bool kick) {
   compute_pair_forces(history_dt);
-  gather_pair_forces();
-  compute_wall_forces(history_dt);
+  reduce_forces(history_dt, kick);
 }
 
 void Simulation::compute_pair_forces(double history_dt) {
@@ -137,6 +126,7 @@ void Simulation::compute_pair_forces(double history_dt) {
   const std::size_t n = particles_.size();
   const Particles& p = particles_;
   std::vector<ContactHistory>& history = neighbors_.history();
+  const double gap_bound = cohesive_gap_bound_;
 #pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.position[i];
@@ -149,15 +139,17 @@ void Simulation::compute_pair_forces(double history_dt) {
       const double dist2 = norm2(d);
       const double rj = p.radius[j];
       const double touch = ri + rj;
-      if (params.cohesion == CohesionModel::kNone && dist2 >= touch * touch) {
-        history[k] = ContactHistory{};
-        pair_force_[k] = pair_torque_i_[k] = pair_torque_j_[k] = Vec3{};
+      // Most listed pairs are within the skin but out of range: reject them on squared distance.
+      const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
+      if (dist2 >= reach * reach) {
+        if (history[k].bonded != 0.0) history[k] = ContactHistory{};
+        pair_active_[k] = 0;
         continue;
       }
       const double dist = std::sqrt(dist2);
       ContactInput c;
       c.overlap = touch - dist;
-      c.normal = d / dist;
+      c.normal = d * (1.0 / dist);
       c.r_eff = ri * rj / touch;
       c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       c.arm_i = ri - 0.5 * c.overlap;
@@ -171,6 +163,8 @@ void Simulation::compute_pair_forces(double history_dt) {
         c.rolling_inertia = ii * ij / (ii + ij);
       }
       const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
+      pair_active_[k] = out.active ? 1 : 0;
+      if (!out.active) continue;
       pair_force_[k] = out.force;
       pair_torque_i_[k] = out.torque_i;
       pair_torque_j_[k] = out.torque_j;
@@ -178,39 +172,33 @@ void Simulation::compute_pair_forces(double history_dt) {
   }
 }
 
-void Simulation::gather_pair_forces() {
-  ScopedPhase phase(timers_.gather);
-  const std::size_t n = particles_.size();
-  Vec3* force = particles_.force.data();
-  Vec3* torque = particles_.torque.data();
-#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f, t;
-    for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
-      f += pair_force_[k];
-      t += pair_torque_i_[k];
-    }
-    for (std::uint32_t k : neighbors_.incoming(i)) {
-      f -= pair_force_[k];
-      t += pair_torque_j_[k];
-    }
-    force[i] = f;
-    torque[i] = t;
-  }
-}
-
-void Simulation::compute_wall_forces(double history_dt) {
-  if (walls_.empty()) return;
-  ScopedPhase phase(timers_.walls);
+// Per particle, in a fixed order: the pairs it heads, the pairs it is partner of, then the
+// walls; then (during a step) the closing half kick. Blocks of particles are fixed, so the wall
+// sums are the same whatever the thread count.
+void Simulation::reduce_forces(double history_dt, bool kick) {
+  ScopedPhase phase(timers_.reduce);
   const std::size_t n = particles_.size();
   const std::size_t walls = walls_.size();
   const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;
   wall_block_force_.assign(blocks * walls, Vec3{});
   Particles& p = particles_;
+  const double half_dt = 0.5 * settings_.time_step;
+  const Vec3 g = settings_.gravity;
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t end = std::min(n, (b + 1) * kWallBlock);
     for (std::size_t i = b * kWallBlock; i < end; ++i) {
+      Vec3 f, t;
+      for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
+        if (!pair_active_[k]) continue;
+        f += pair_force_[k];
+        t += pair_torque_i_[k];
+      }
+      for (std::uint32_t k : neighbors_.incoming(i)) {
+        if (!pair_active_[k]) continue;
+        f -= pair_force_[k];
+        t += pair_torque_j_[k];
+      }
       const double r = p.radius[i];
       for (std::size_t w = 0; w < walls; ++w) {
         const PlaneWall& wall = walls_[w];
@@ -220,7 +208,7 @@ void Simulation::compute_wall_forces(double history_dt) {
         ContactInput c;
         c.overlap = r - gap;
         if (!contact_in_range(params, c.overlap, r, history)) {
-          history = ContactHistory{};
+          if (history.bonded != 0.0) history = ContactHistory{};
           continue;
         }
         c.normal = wall.normal;
@@ -231,9 +219,15 @@ void Simulation::compute_wall_forces(double history_dt) {
         c.v_rel = p.velocity[i] - wall.velocity - cross(c.arm_i * c.omega_i, c.normal);
         c.rolling_inertia = p.inertia[i] + p.mass[i] * r * r;
         const ContactOutput out = evaluate_contact(params, c, history, history_dt);
-        p.force[i] += out.force;
-        p.torque[i] += out.torque_i;
+        f += out.force;
+        t += out.torque_i;
         wall_block_force_[b * walls + w] -= out.force;
+      }
+      p.force[i] = f;
+      p.torque[i] = t;
+      if (kick) {
+        p.velocity[i] += half_dt * (f * p.inv_mass[i] + g);
+        p.angular_velocity[i] += (half_dt * p.inv_inertia[i]) * t;
       }
     }
   }
@@ -245,33 +239,25 @@ void Simulation::step() {
   const std::size_t n = particles_.size();
   const Vec3 g = settings_.gravity;
   Particles& p = particles_;
+  double worst = 0.0;  // largest squared displacement since the last rebuild
   {
     ScopedPhase phase(timers_.integrate);
-#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
+    const Vec3* x0 = reference_position_.data();
+#pragma omp parallel for reduction(max : worst) schedule(static) if (n > kParallelMinimum)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
       p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
       p.position[i] += dt * p.velocity[i];
+      const double d2 = norm2(p.position[i] - x0[i]);
+      // NaN compares false: map it above any real value so a broken state cannot hide.
+      worst = std::max(worst, d2 <= 1e300 ? d2 : 1e301);
     }
   }
   time_ += dt;
   ++step_;
-  bool rebuild_now;
-  {
-    ScopedPhase phase(timers_.neighbor);
-    rebuild_now = needs_rebuild();
-  }
-  if (rebuild_now) rebuild();
-  compute_forces(dt);
-  {
-    ScopedPhase phase(timers_.integrate);
-    const std::size_t m = particles_.size();
-#pragma omp parallel for schedule(static) if (m > kParallelMinimum)
-    for (std::size_t i = 0; i < m; ++i) {
-      p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
-      p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
-    }
-  }
+  check_finite(worst);
+  if (pending_insertions_ || worst > 0.25 * skin_ * skin_) rebuild();
+  compute_forces(dt, true);
 }
 
 std::size_t Simulation::active_pair_contacts() const {

@@ -1,8 +1,9 @@
 #pragma once
 // Simulation: the particles, what they touch, and the step that advances them.
-//   step: kick + drift -> (rebuild if a particle moved > skin/2) -> forces -> kick
-//   forces: pair contacts (one thread per row, results per pair) -> gather per particle in a
-//           fixed order -> wall contacts per particle
+//   step: kick + drift -> (rebuild if a particle moved > skin/2) -> pair forces -> reduce
+//   pair forces: one row of the half list per task, results stored per pair
+//   reduce: per particle, in a fixed order, pairs then walls, then the closing half kick
+// Three parallel loops per step: few barriers, so a busy machine slows the run gracefully.
 // Every phase is timed into `timers`.
 #include <cstdint>
 #include <vector>
@@ -61,11 +62,10 @@ class Simulation {
 
  private:
   void rebuild();
-  bool needs_rebuild() const;
-  void compute_forces(double history_dt);
+  void check_finite(double worst_displacement2) const;
+  void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
-  void gather_pair_forces();
-  void compute_wall_forces(double history_dt);
+  void reduce_forces(double history_dt, bool kick);
 
   Particles particles_;
   MaterialTable materials_;
@@ -82,9 +82,12 @@ class Simulation {
   bool pending_insertions_ = false;
   std::size_t lost_ = 0;
   std::vector<Vec3> reference_position_;      // positions at the last rebuild
+  std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
   std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;  // per neighbour pair
+  std::vector<std::uint8_t> pair_active_;  // per neighbour pair: outputs valid this step
+  double cohesive_gap_bound_ = 0.0;        // largest JKR range of any pair (m)
 };
 
 }  // namespace clod

@@ -5,16 +5,20 @@ if(NOT TARGET GTest::gtest_main)
 endif()
 include(GoogleTest)
 
+# test_cli.cpp drives `clod doe` through CLI11, so the command's source is
+# compiled in as well.
 add_executable(doe_tests
   test_analysis_io.cpp
+  test_cli.cpp
   test_anova.cpp
   test_designs.cpp
   test_distributions.cpp
   test_optimize.cpp
   test_study_screening.cpp
   test_study_response_surface.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/cmd_doe.cpp
 )
-target_link_libraries(doe_tests PRIVATE clod_doe GTest::gtest_main)
+target_link_libraries(doe_tests PRIVATE clod_doe CLI11::CLI11 GTest::gtest_main)
 target_compile_definitions(doe_tests PRIVATE
   CLOD_DOE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(doe_tests)

@@ -33,7 +33,8 @@ TEST(Csv, ParsesQuotesBlanksCrlfAndBom) {
       "\xEF\xBB\xBFrun, \"X 1\" ,angle\r\n"
       "1, -1 ,\"28.5\"\r\n"
       "\r\n"
-      "2,\xE2\x88\x92" "1,3e1\r\n"
+      "2,\xE2\x88\x92"
+      "1,3e1\r\n"
       "3,+1,\"4\"\"\"\n";
   const CsvTable t = parse_csv(text, "t.csv");
   EXPECT_EQ(t.header, (std::vector<std::string>{"run", "X 1", "angle"}));
@@ -83,8 +84,9 @@ TEST(TextTable, CsvAndMarkdown) {
 TEST(Json, AnalysisLayout) {
   const auto table = test::load_table("table7_central_composite.csv");
   const std::vector<std::string> f{"X2", "X3", "X5", "X7"};
-  const Analysis a = analyze(make_model(f, ModelOrder::quadratic), numeric_columns(table, f, "factor"),
-                             numeric_column(table, "angle", "response"));
+  const Analysis a =
+      analyze(make_model(f, ModelOrder::quadratic), numeric_columns(table, f, "factor"),
+              numeric_column(table, "angle", "response"));
   std::vector<TargetSolution> sols{TargetSolution{Eigen::VectorXd::Constant(4, 0.5), 40.0, 1.0}};
   const auto levels = levels_for(f, parse_levels("X2@0.4:0.1"));
   const auto j = analysis_json(a, levels, &sols);
@@ -136,8 +138,9 @@ TEST(Json, ScreeningWithoutReplicatesHasNullLackOfFit) {
 TEST(Reports, AnovaAndDesignTables) {
   const auto table = test::load_table("table7_central_composite.csv");
   const std::vector<std::string> f{"X2", "X3", "X5", "X7"};
-  const Analysis a = analyze(make_model(f, ModelOrder::quadratic), numeric_columns(table, f, "factor"),
-                             numeric_column(table, "angle", "response"));
+  const Analysis a =
+      analyze(make_model(f, ModelOrder::quadratic), numeric_columns(table, f, "factor"),
+              numeric_column(table, "angle", "response"));
   const TextTable t = anova_table(a);
   ASSERT_EQ(t.rows.size(), 1u + 14u + 4u);
   EXPECT_EQ(t.rows[0], (std::vector<std::string>{"Model", "438.2817", "14", "31.3058", "16.0279",

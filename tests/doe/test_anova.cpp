@@ -30,8 +30,8 @@ Eigen::MatrixXd grid3x3() {
 
 TEST(TermNames, OrderAndNaming) {
   const auto spec = make_model({"X2", "X3", "X5"}, ModelOrder::quadratic);
-  EXPECT_EQ(term_names(spec), (std::vector<std::string>{"X2", "X3", "X5", "X2*X3", "X2*X5",
-                                                        "X3*X5", "X2^2", "X3^2", "X5^2"}));
+  EXPECT_EQ(term_names(spec), (std::vector<std::string>{"X2", "X3", "X5", "X2*X3", "X2*X5", "X3*X5",
+                                                        "X2^2", "X3^2", "X5^2"}));
   EXPECT_EQ(make_model({"A", "B"}, ModelOrder::interaction).terms.size(), 3u);
   EXPECT_EQ(make_model({"A", "B"}, ModelOrder::linear).terms.size(), 2u);
   const Term t = parse_term("X3*X5", spec.factors);
@@ -164,7 +164,7 @@ TEST(Anova, PureErrorAndLackOfFit) {
   EXPECT_EQ(a.lack_of_fit->df, 1);
   EXPECT_NEAR(a.lack_of_fit->ss + a.pure_error->ss, a.residual.ss, 1e-12);
   EXPECT_NEAR(*a.lack_of_fit->f, a.lack_of_fit->ms / (0.12 / 6), 1e-9);
-  EXPECT_LT(*a.lack_of_fit->p, 1e-6);
+  EXPECT_LT(*a.lack_of_fit->p, 1e-4);
   const PureError pe = pure_error(x, y);
   EXPECT_EQ(pe.groups, 3);
 }

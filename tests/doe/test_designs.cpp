@@ -57,7 +57,7 @@ TEST(PlackettBurman, TwelveRunsEqualStudyTable4) {
   // The study's Table 4 (Design-Expert 12): first row + + - + + + - - - + -,
   // each next row shifted cyclically right. Same run order as ours.
   const auto table = test::load_table("table4_plackett_burman.csv");
-  const std::vector<std::string> names{"X1", "X2", "X3", "X4", "X5", "X6",
+  const std::vector<std::string> names{"X1", "X2", "X3", "X4",  "X5", "X6",
                                        "X7", "X8", "X9", "X10", "X11"};
   const Eigen::MatrixXd study = numeric_columns(table, names, "factor");
   const Design d = plackett_burman(11, 12, names);
@@ -94,11 +94,11 @@ TEST(Factorial, FullFactorialStandardOrder) {
 TEST(Factorial, StandardFractionsHaveTabulatedResolution) {
   // (k, p) -> resolution of the standard (maximum-resolution) fraction.
   const std::map<std::pair<int, int>, int> expected{
-      {{3, 1}, 3},  {{4, 1}, 4},  {{5, 1}, 5},  {{5, 2}, 3},  {{6, 1}, 6},  {{6, 2}, 4},
-      {{6, 3}, 3},  {{7, 1}, 7},  {{7, 2}, 4},  {{7, 3}, 4},  {{7, 4}, 3},  {{8, 2}, 5},
-      {{8, 3}, 4},  {{8, 4}, 4},  {{9, 2}, 6},  {{9, 3}, 4},  {{9, 4}, 4},  {{9, 5}, 3},
-      {{10, 3}, 5}, {{10, 4}, 4}, {{10, 5}, 4}, {{10, 6}, 3}, {{11, 5}, 4}, {{11, 6}, 4},
-      {{11, 7}, 3}};
+      {{3, 1}, 3},  {{4, 1}, 4},  {{5, 1}, 5},  {{5, 2}, 3},  {{6, 1}, 6},
+      {{6, 2}, 4},  {{6, 3}, 3},  {{7, 1}, 7},  {{7, 2}, 4},  {{7, 3}, 4},
+      {{7, 4}, 3},  {{8, 2}, 5},  {{8, 3}, 4},  {{8, 4}, 4},  {{9, 2}, 6},
+      {{9, 3}, 4},  {{9, 4}, 4},  {{9, 5}, 3},  {{10, 3}, 5}, {{10, 4}, 4},
+      {{10, 5}, 4}, {{10, 6}, 3}, {{11, 5}, 4}, {{11, 6}, 4}, {{11, 7}, 3}};
   for (const auto& [kp, res] : expected) {
     const auto [k, p] = kp;
     const auto gens = standard_generators(k, p);
@@ -114,7 +114,7 @@ TEST(Factorial, StandardFractionsHaveTabulatedResolution) {
 TEST(Factorial, DefiningRelationOfHalfAndQuarterFractions) {
   EXPECT_EQ(defining_relation(5, {"E=ABCD"}), (std::vector<std::string>{"ABCDE"}));
   EXPECT_EQ(defining_relation(6, {"E=ABC", "F=BCD"}),
-            (std::vector<std::string>{"ADEF", "ABCE", "BCDF"}));
+            (std::vector<std::string>{"ABCE", "ADEF", "BCDF"}));
   EXPECT_EQ(resolution(4, {}), 5);
   // A custom resolution III generator.
   EXPECT_EQ(resolution(4, {"D=AB"}), 3);

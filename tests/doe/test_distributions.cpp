@@ -86,8 +86,7 @@ TEST(FDistribution, ClosedFormsForTwoDegreesOfFreedom) {
       // d1 = 2: P(F > f) = (d2 / (d2 + 2 f))^(d2 / 2)
       EXPECT_NEAR(f_upper_tail(f, 2.0, d), std::pow(d / (d + 2.0 * f), d / 2.0), 1e-13);
       // d2 = 2: P(F > f) = 1 - (d1 f / (2 + d1 f))^(d1 / 2)
-      EXPECT_NEAR(f_upper_tail(f, d, 2.0), 1.0 - std::pow(d * f / (2.0 + d * f), d / 2.0),
-                  1e-13);
+      EXPECT_NEAR(f_upper_tail(f, d, 2.0), 1.0 - std::pow(d * f / (2.0 + d * f), d / 2.0), 1e-13);
     }
   }
 }

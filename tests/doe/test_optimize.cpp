@@ -54,7 +54,9 @@ TEST(TargetSearch, StudyTargetOnReducedModel) {
     EXPECT_LE(sol.coded.maxCoeff(), 2.0);
     EXPECT_GE(sol.coded.minCoeff(), -2.0);
     EXPECT_NEAR(sol.distance, sol.coded.norm(), 1e-12);
-    if (i > 0) EXPECT_LE(s.solutions[i - 1].distance, sol.distance);
+    if (i > 0) {
+      EXPECT_LE(s.solutions[i - 1].distance, sol.distance);
+    }
     for (std::size_t j = 0; j < i; ++j) {
       EXPECT_GE((s.solutions[j].coded - sol.coded).norm(), opt.min_separation);
     }

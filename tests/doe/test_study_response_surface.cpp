@@ -26,7 +26,8 @@ struct Data {
 
 Data study_data() {
   const auto table = test::load_table("table7_central_composite.csv");
-  return Data{numeric_columns(table, kFactors, "factor"), numeric_column(table, "angle", "response")};
+  return Data{numeric_columns(table, kFactors, "factor"),
+              numeric_column(table, "angle", "response")};
 }
 
 struct Table8Row {
@@ -138,8 +139,8 @@ TEST(StudyEq9, BackwardEliminationGivesTheReducedModel) {
               (std::vector<std::string>{"X2", "X3", "X5", "X7", "X5^2"}));
     std::vector<std::string> removed;
     for (const auto& t : r.removed) removed.push_back(t.term);
-    EXPECT_EQ(removed, (std::vector<std::string>{"X2*X5", "X7^2", "X2*X7", "X2*X3", "X5*X7",
-                                                 "X2^2", "X3^2", "X3*X7", "X3*X5"}));
+    EXPECT_EQ(removed, (std::vector<std::string>{"X2*X5", "X7^2", "X2*X7", "X2*X3", "X5*X7", "X2^2",
+                                                 "X3^2", "X3*X7", "X3*X5"}));
     const auto& b = r.analysis.fit.ls.coefficients;
     // Eq. 9: Y = 41.86 - 0.93 X2 + 0.84 X3 + 1.49 X5 + 3.65 X7 - 0.78 X5^2
     EXPECT_EQ(format_fixed(b[0], 2), "41.86");
@@ -160,11 +161,10 @@ TEST(StudyEq9, ActualUnitsWithTable6Coding) {
   // Table 6: X2 and X5: 0.4 +- 0.1 per coded unit; X3, X7: 0.2 +- 0.075.
   const Data d = study_data();
   const Reduction r = reduce_backward(make_model(kFactors, ModelOrder::quadratic), d.x, d.y);
-  const std::vector<FactorLevels> levels{
-      FactorLevels::from_centre_step("X2", 0.4, 0.1),
-      FactorLevels::from_centre_step("X3", 0.2, 0.075),
-      FactorLevels::from_centre_step("X5", 0.4, 0.1),
-      FactorLevels::from_centre_step("X7", 0.2, 0.075)};
+  const std::vector<FactorLevels> levels{FactorLevels::from_centre_step("X2", 0.4, 0.1),
+                                         FactorLevels::from_centre_step("X3", 0.2, 0.075),
+                                         FactorLevels::from_centre_step("X5", 0.4, 0.1),
+                                         FactorLevels::from_centre_step("X7", 0.2, 0.075)};
   const auto& spec = r.analysis.fit.spec;
   const auto& b = r.analysis.fit.ls.coefficients;
   const Polynomial actual = actual_polynomial(spec, b, levels);
