@@ -66,7 +66,10 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     load = elastic;
   } else {
     // Eq. 3 through s = sqrt(a): F = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) s^3.
-    const double s = jkr_sqrt_contact_radius(c.r_eff * p.jkr_root_coef, c.r_eff * c.overlap);
+    const double jp = c.r_eff * p.jkr_root_coef, jq = c.r_eff * c.overlap;
+    double s = history.jkr_root > 0.0 ? jkr_refine_sqrt_contact_radius(history.jkr_root, jp, jq) : -1.0;
+    if (s < 0.0) s = jkr_sqrt_contact_radius(jp, jq);
+    history.jkr_root = s;
     contact_radius = s * s;
     elastic = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff) -
               p.jkr_adhesion_coef * s * s * s;

@@ -69,6 +69,22 @@ CLOD_HD double jkr_sqrt_contact_radius(double p, double q) {
   return s;
 }
 
+/// The same root by Newton's method from a nearby start (the previous step's root): a few
+/// multiplications instead of the closed form's cube root and square roots. Returns -1 when it
+/// does not converge in four steps or leaves the stable branch; the caller then uses the closed form.
+CLOD_HD double jkr_refine_sqrt_contact_radius(double s, double p, double q) {
+  for (int k = 0; k < 4; ++k) {
+    const double s3 = s * s * s;
+    const double slope = 4.0 * s3 - p;
+    if (!(slope > 0.0)) return -1.0;
+    const double step = (s3 * s - p * s - q) / slope;
+    s -= step;
+    // Quadratic convergence: after a step of 1e-9 s the error left is ~1e-18 s.
+    if (std::fabs(step) <= 1e-9 * s) return s;
+  }
+  return -1.0;
+}
+
 /// Contact radius a >= 0 on the stable branch for an overlap delta >= delta_min.
 CLOD_HD double jkr_contact_radius(double overlap, double r_eff, double e_star, double gamma) {
   const double s = jkr_sqrt_contact_radius(r_eff * std::sqrt(4.0 * M_PI * gamma / e_star), r_eff * overlap);
