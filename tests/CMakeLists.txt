@@ -20,12 +20,18 @@ clod_test(validation_tests
   validation/hertz_impact_test.cpp
   validation/restitution_test.cpp
   validation/jkr_pull_test.cpp
+  validation/oblique_impact_test.cpp
+  validation/incline_test.cpp
+  validation/rolling_resistance_test.cpp
+  validation/energy_conservation_test.cpp
+  validation/two_particle_symmetry_test.cpp
 )
 clod_test(neighbor_tests
   neighbor/neighbor_list_test.cpp
 )
 clod_test(solver_tests
   solver/determinism_test.cpp
+  solver/simulation_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp
