@@ -54,6 +54,7 @@ nlohmann::json state_json(const Simulation& sim) {
           {"wall_contacts", sim.active_wall_contacts()},
           {"contacts_per_particle", 2.0 * static_cast<double>(sim.active_pair_contacts()) / n},
           {"kinetic_energy", sim.kinetic_energy()},
+          {"neighbor_pairs", sim.neighbors().pair_count()},
           {"neighbor_builds", sim.neighbors().builds()}};
 }
 

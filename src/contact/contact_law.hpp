@@ -56,14 +56,11 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   history.bonded = 1.0;  // marks a live contact; hysteretic JKR keeps it until delta_c
   const Vec3& n = c.normal;
 
-  // 1. Normal elastic force and the normal load that bounds friction and rolling. With JKR the
-  //    load is the elastic force plus twice the pull-off force 3 pi gamma R* (as LAMMPS), so a
-  //    cohesive contact at zero net force still carries friction.
-  double contact_radius, elastic, load;
+  // 1. Normal elastic force.
+  double contact_radius, elastic;
   if (p.cohesion == CohesionModel::kNone) {
     contact_radius = hertz_contact_radius(c.r_eff, c.overlap);
     elastic = hertz_force(p.e_star, c.r_eff, contact_radius);
-    load = elastic;
   } else {
     // Eq. 3 through s = sqrt(a): F = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) s^3.
     const double jp = c.r_eff * p.jkr_root_coef, jq = c.r_eff * c.overlap;
@@ -73,7 +70,6 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     contact_radius = s * s;
     elastic = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff) -
               p.jkr_adhesion_coef * s * s * s;
-    load = std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
   }
 
   // 2. Normal damping (may make the total slightly attractive at the end of an impact, on purpose).
@@ -82,7 +78,17 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   const double eta_n = damping_coefficient(p.beta, s_n, c.m_eff);
   const double normal_force = elastic - eta_n * v_n;
 
-  // 3. Tangential spring, damping and Coulomb limit.
+  // 3. The normal load that bounds friction and rolling: the elastic force. The damping force
+  //    integrates to zero over an impact (its coefficient depends on the overlap only), so the
+  //    elastic impulse is the whole normal impulse and a sliding impact transfers mu times it,
+  //    as impulse theory has it; nor does friction act while damping makes the force attractive.
+  //    With JKR: the elastic force plus twice the pull-off force 3 pi gamma R* (as LAMMPS), so a
+  //    cohesive contact at zero net force still resists sliding and rolling.
+  const double load = p.cohesion == CohesionModel::kNone
+                          ? elastic
+                          : std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
+
+  // 4. Tangential spring, damping and Coulomb limit.
   const Vec3 v_t = c.v_rel - v_n * n;
   history.tangential = rotate_into_tangent_plane(history.tangential, n);
   const double s_t = tangential_stiffness(p.g_star, contact_radius);
@@ -95,7 +101,7 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   out.torque_i = -c.arm_i * n_cross_t;
   out.torque_j = -c.arm_j * n_cross_t;
 
-  // 4. Rolling resistance.
+  // 5. Rolling resistance.
   if (p.rolling_friction > 0.0) {
     switch (p.rolling) {
       case RollingModel::kNone:

@@ -4,7 +4,7 @@
 // xi is the tangential displacement accumulated over the contact's life; each step it is first
 // rotated into the current tangent plane (magnitude kept), then advanced by v_t dt. When the
 // trial force exceeds the Coulomb limit the force is scaled to it and xi is reset so that the
-// spring alone carries the limited force minus damping (the spring "slips"), as LAMMPS does.
+// spring holds exactly the limited force (the contact slides).
 // Mindlin (1949), J. Appl. Mech. 16, 259; Di Renzo & Di Maio (2004), Chem. Eng. Sci. 59, 525.
 #include "math/vec3.hpp"
 
@@ -34,8 +34,10 @@ CLOD_HD Vec3 mindlin_tangential_force(Vec3& xi, const Vec3& v_t, double dt, doub
   const double magnitude2 = norm2(force);
   if (magnitude2 > critical_force * critical_force) {
     force *= critical_force / std::sqrt(magnitude2);
-    // Spring truncated to what the limited force leaves after damping.
-    xi = stiffness > 0.0 ? -(force + damping * v_t) / stiffness : Vec3{};
+    // Sliding: the slider carries the force, and the spring is set to hold exactly the limit.
+    // (Leaving it at limit-minus-damping, as LAMMPS does, stores a spring of the wrong sign when
+    // damping exceeds the limit, which then pushes along the slip as the stiffness grows.)
+    xi = stiffness > 0.0 ? -force / stiffness : Vec3{};
   }
   return force;
 }

@@ -62,10 +62,11 @@ TEST(ContactLaw, CoulombLimitTruncatesTheSpring) {
   for (int k = 0; k < 200; ++k) out = evaluate_contact(p, c, h, 1e-7);
   const double normal = out.force.z;
   EXPECT_NEAR(-out.force.x / (0.3 * normal), 1.0, 1e-9) << "sliding: |F_t| = mu F_n";
-  // The spring holds what the limited force leaves after damping, no more.
+  // Sliding: the spring holds exactly the limited force.
   const double s_t = 8.0 * p.g_star * std::sqrt(2.5e-3 * 1e-6);
   const double eta_t = damping_coefficient(p.beta, s_t, 6.5e-4);
-  EXPECT_NEAR(-s_t * h.tangential.x - eta_t * 0.05, out.force.x, 1e-12);
+  EXPECT_NEAR(-s_t * h.tangential.x, out.force.x, 1e-12);
+  (void)eta_t;
 }
 
 TEST(ContactLaw, StickingSpringGrowsLinearlyWithDisplacement) {
