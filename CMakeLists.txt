@@ -11,7 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(CLOD_TESTS "Build the test suite" ON)
-option(CLOD_WITH_DOE "Build the design-of-experiments module" OFF)
+option(CLOD_WITH_DOE "Build the design-of-experiments module" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

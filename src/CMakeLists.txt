@@ -22,6 +22,7 @@ add_library(clod_io STATIC
   io/atomic_file.cpp
   io/vtk_writer.cpp
   io/run_writer.cpp
+  io/checkpoint.cpp
 )
 target_link_libraries(clod_io PUBLIC clod_engine yaml-cpp nlohmann_json::nlohmann_json)
 

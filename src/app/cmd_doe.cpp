@@ -389,6 +389,9 @@ void guarded(const char* command, F&& f) {
   } catch (const Error& e) {
     std::cerr << "clod doe " << command << ": error: " << e.what() << '\n';
     throw CLI::RuntimeError(1);
+  } catch (const std::exception& e) {
+    std::cerr << "clod doe " << command << ": error: " << e.what() << '\n';
+    throw CLI::RuntimeError(1);
   }
 }
 

@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_writer.hpp"
 #include "io/scene_builder.hpp"
 #include "io/scene_error.hpp"
@@ -28,6 +30,7 @@ struct RunOptions {
   int threads = 0;
   std::vector<std::string> sets;
   long long warmup_steps = 0;
+  std::string restart;
   bool overwrite = false;
   bool quiet = false;
 };
@@ -64,16 +67,32 @@ int run_scene(const RunOptions& o) {
   check_output_folder(o.out, o.overwrite);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   Simulation& sim = *built.simulation;
-  sim.initialize();
+  const std::string digest = "fnv1a64:" + fnv1a_digest(scene.resolved);
+  if (o.restart.empty()) {
+    sim.initialize();
+  } else {
+    LoadedCheckpoint checkpoint = read_checkpoint(o.restart);
+    if (checkpoint.scene_digest != digest) {
+      std::fprintf(stderr, "note: %s was written for a different scene text (digest %s); "
+                   "continuing with %s\n", o.restart.c_str(), checkpoint.scene_digest.c_str(),
+                   scene.file.c_str());
+    }
+    sim.restore_state(std::move(checkpoint.state));
+  }
 
   RunWriter writer(o.out, scene.resolved, {scene.output.particles_csv, scene.output.vtk},
                    built.material_names, o.overwrite);
   const long long total_steps = std::llround(built.end_time / built.time_step);
+  if (sim.step_index() >= total_steps) {
+    throw SceneError(scene.file + ": simulation.end_time: the checkpoint is already at t = " +
+                     std::to_string(sim.time()) + " s; raise end_time to continue");
+  }
   nlohmann::json record = {
       {"clod_version", kVersion},
       {"git_revision", kGitRevision},
       {"scene_file", scene.file},
-      {"scene_digest", "fnv1a64:" + fnv1a_digest(scene.resolved)},
+      {"scene_digest", digest},
+      {"restarted_from", o.restart},
       {"overrides", o.sets},
       {"started", utc_now()},
       {"status", "running"},
@@ -95,19 +114,39 @@ int run_scene(const RunOptions& o) {
     ScopedPhase phase(sim.timers().output);
     writer.write_frame(sim);
   };
-  frame();
+  const std::filesystem::path checkpoints = std::filesystem::path(o.out) / "checkpoint";
+  auto checkpoint = [&](const char* name) {
+    ScopedPhase phase(sim.timers().output);
+    std::filesystem::create_directories(checkpoints);
+    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest);
+  };
+  const double half_dt = 0.5 * built.time_step;
+  // The first output time after t (frames and checkpoints fall on multiples of their interval).
+  auto next_after = [&](double t, double interval) {
+    return interval > 0.0 ? (std::floor((t + half_dt) / interval) + 1.0) * interval : INFINITY;
+  };
+  std::int64_t last_frame_step = -1;
+  if (o.restart.empty()) {
+    frame();
+    last_frame_step = sim.step_index();
+  }
   const double interval = scene.output.interval;
-  double next_frame = interval;
-  std::int64_t last_frame_step = 0;
+  double next_frame = next_after(sim.time(), interval);
+  double next_checkpoint = next_after(sim.time(), scene.output.checkpoint_interval);
+  const std::int64_t first_step = sim.step_index();
   Progress progress(built.end_time, o.quiet);
   try {
-    for (long long s = 1; s <= total_steps; ++s) {
-      if (s == o.warmup_steps + 1) timed_start = std::chrono::steady_clock::now();
+    while (sim.step_index() < total_steps) {
+      if (sim.step_index() - first_step == o.warmup_steps) timed_start = std::chrono::steady_clock::now();
       sim.step();
-      if (interval > 0.0 && sim.time() >= next_frame - 0.5 * built.time_step) {
+      if (sim.time() >= next_frame - half_dt) {
         frame();
         last_frame_step = sim.step_index();
-        while (next_frame <= sim.time() + 0.5 * built.time_step) next_frame += interval;
+        next_frame = next_after(sim.time(), interval);
+      }
+      if (sim.time() >= next_checkpoint - half_dt) {
+        checkpoint("latest.ckpt");
+        next_checkpoint = next_after(sim.time(), scene.output.checkpoint_interval);
       }
       progress.update(sim.time(), sim.step_index(), sim.particles().size());
     }
@@ -120,11 +159,12 @@ int run_scene(const RunOptions& o) {
     throw;
   }
   if (last_frame_step != sim.step_index()) frame();
+  checkpoint("final.ckpt");
   progress.finish();
   const auto wall_end = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(wall_end - wall_start).count();
   const double timed = std::chrono::duration<double>(wall_end - timed_start).count();
-  const long long timed_steps = std::max(0LL, total_steps - o.warmup_steps);
+  const long long timed_steps = std::max<long long>(0, total_steps - first_step - o.warmup_steps);
   const double n = static_cast<double>(sim.particles().size());
 
   record["status"] = "finished";
@@ -149,8 +189,8 @@ int run_scene(const RunOptions& o) {
               wall, omp_get_max_threads(), n * static_cast<double>(total_steps) / std::max(wall, 1e-9),
               2.0 * static_cast<double>(sim.active_pair_contacts()) / std::max(n, 1.0),
               sim.kinetic_energy(), sim.lost_particles());
-  std::printf("  output: %s/ (%zu frames: %s%s run.json)\n", o.out.c_str(), writer.frames(),
-              scene.output.particles_csv ? "particles.csv, " : "",
+  std::printf("  output: %s/ (%zu frames: %s%srun.json, checkpoint/final.ckpt)\n", o.out.c_str(),
+              writer.frames(), scene.output.particles_csv ? "particles.csv, " : "",
               scene.output.vtk ? "particles.pvd + particles/*.vtu, " : "");
   return 0;
 }
@@ -178,6 +218,8 @@ void register_run_command(CLI::App& app) {
   run->add_option("--set", options->sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
   run->add_option("--warmup-steps", options->warmup_steps,
                   "Exclude this many first steps from run.json's timing block");
+  run->add_option("--restart", options->restart,
+                  "Continue from a checkpoint (DIR/checkpoint/*.ckpt) of this scene");
   run->add_flag("--overwrite", options->overwrite, "Replace an earlier run in --out");
   run->add_flag("--quiet,-q", options->quiet, "No progress output");
   run->callback([options] {

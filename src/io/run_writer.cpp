@@ -26,6 +26,7 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
       std::filesystem::remove(dir_ / stale);
     }
     std::filesystem::remove_all(dir_ / "particles");
+    std::filesystem::remove_all(dir_ / "checkpoint");
   }
   write_file_atomically(dir_ / "scene.yaml", resolved_scene + "\n");
   if (options_.particles_csv) {

@@ -301,10 +301,11 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
 
   if (top.has("output")) {
     const YamlReader out = top.child("output");
-    out.allow_only({"interval", "particles_csv", "vtk"});
+    out.allow_only({"interval", "particles_csv", "vtk", "checkpoint_interval"});
     scene.output.interval = out.non_negative("interval", 0.0);
     scene.output.particles_csv = out.boolean("particles_csv", true);
     scene.output.vtk = out.boolean("vtk", false);
+    scene.output.checkpoint_interval = out.non_negative("checkpoint_interval", 0.0);
   }
   return scene;
 }

@@ -61,6 +61,7 @@ struct OutputSpec {
   double interval = 0.0;       ///< s between frames; 0 = only the first and last state
   bool particles_csv = true;   ///< DIR/particles.csv
   bool vtk = false;            ///< DIR/particles/*.vtu + particles.pvd
+  double checkpoint_interval = 0.0;  ///< s between DIR/checkpoint/latest.ckpt; 0 = final only
 };
 
 struct SceneSpec {

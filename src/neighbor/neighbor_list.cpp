@@ -85,6 +85,19 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   partner_.swap(partner);
   history_.swap(history);
 
+  build_incoming(n);
+  ++builds_;
+}
+
+void NeighborList::restore(Saved saved) {
+  offsets_ = std::move(saved.offsets);
+  partner_ = std::move(saved.partner);
+  history_ = std::move(saved.history);
+  builds_ = saved.builds;
+  build_incoming(offsets_.empty() ? 0 : offsets_.size() - 1);
+}
+
+void NeighborList::build_incoming(std::size_t n) {
   // Transposed index: for each j, the pairs (in ascending pair order) where it is the partner.
   incoming_offsets_.assign(n + 1, 0);
   for (std::uint32_t j : partner_) ++incoming_offsets_[j + 1];
@@ -94,7 +107,6 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   for (std::size_t k = 0; k < partner_.size(); ++k) {
     incoming_pair_[fill[partner_[k]]++] = static_cast<std::uint32_t>(k);
   }
-  ++builds_;
 }
 
 }  // namespace clod

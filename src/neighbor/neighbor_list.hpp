@@ -24,6 +24,17 @@ class NeighborList {
 
   static constexpr std::size_t kNewSlot = static_cast<std::size_t>(-1);
 
+  /// The list as stored in a checkpoint: rows, partners, history and the build count.
+  struct Saved {
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> partner;
+    std::vector<ContactHistory> history;
+    std::size_t builds = 0;
+  };
+  Saved save() const { return {offsets_, partner_, history_, builds_}; }
+  /// Restores a saved list exactly (the transposed index is derived from it).
+  void restore(Saved saved);
+
   std::size_t pair_count() const { return partner_.size(); }
   std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
@@ -39,6 +50,7 @@ class NeighborList {
   std::size_t builds() const { return builds_; }
 
  private:
+  void build_incoming(std::size_t particles);
   CellGrid grid_;
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> partner_;

@@ -40,6 +40,7 @@ class Particles {
 
   /// The next unused particle id.
   std::int64_t next_id() const { return next_id_; }
+  void set_next_id(std::int64_t next) { next_id_ = next; }
 
  private:
   std::int64_t next_id_ = 0;

@@ -260,6 +260,46 @@ void Simulation::step() {
   compute_forces(dt, true);
 }
 
+SimulationState Simulation::save_state() const {
+  return {time_,      step_,         skin_,         lost_,
+          particles_, reference_position_, listed_count_, wall_history_,
+          neighbors_.save()};
+}
+
+void Simulation::restore_state(SimulationState state) {
+  const std::size_t n = state.particles.size();
+  if (state.wall_history.size() != n * walls_.size()) {
+    throw std::runtime_error("checkpoint: it was written for a scene with " +
+                             std::to_string(n > 0 ? state.wall_history.size() / n : 0) +
+                             " wall planes, this scene has " + std::to_string(walls_.size()));
+  }
+  for (int m : state.particles.material) {
+    if (m < 0 || m >= materials_.size()) {
+      throw std::runtime_error("checkpoint: a particle's material index " + std::to_string(m) +
+                               " does not exist in this scene's materials");
+    }
+  }
+  time_ = state.time;
+  step_ = state.step;
+  skin_ = state.skin;
+  lost_ = state.lost;
+  particles_ = std::move(state.particles);
+  reference_position_ = std::move(state.reference_position);
+  listed_count_ = state.listed_count;
+  wall_history_ = std::move(state.wall_history);
+  neighbors_.restore(std::move(state.neighbors));
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
+  const std::size_t pairs = neighbors_.pair_count();
+  pair_force_.assign(pairs, Vec3{});
+  pair_torque_i_.assign(pairs, Vec3{});
+  pair_torque_j_.assign(pairs, Vec3{});
+  pair_active_.assign(pairs, 0);
+  pending_insertions_ = false;
+  initialized_ = true;
+}
+
 std::size_t Simulation::active_pair_contacts() const {
   std::size_t count = 0;
   for (const ContactHistory& h : neighbors_.history()) count += h.bonded != 0.0 ? 1 : 0;

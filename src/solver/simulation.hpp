@@ -18,6 +18,20 @@
 
 namespace clod {
 
+/// Everything that evolves during a run, for checkpoints: restoring it continues the run
+/// exactly as if it had not stopped.
+struct SimulationState {
+  double time = 0.0;
+  std::int64_t step = 0;
+  double skin = 0.0;
+  std::size_t lost = 0;
+  Particles particles;
+  std::vector<Vec3> reference_position;
+  std::size_t listed_count = 0;
+  std::vector<ContactHistory> wall_history;
+  NeighborList::Saved neighbors;
+};
+
 struct SimulationSettings {
   double time_step = 1e-6;     ///< s
   Vec3 gravity{0, 0, -9.81};   ///< m/s^2
@@ -51,6 +65,11 @@ class Simulation {
   const PhaseTimers& timers() const { return timers_; }
   PhaseTimers& timers() { return timers_; }
   std::size_t lost_particles() const { return lost_; }
+
+  /// The evolving state (after initialize()), and its restoration into a simulation built
+  /// from the same scene. Throws std::runtime_error if the state does not fit the scene.
+  SimulationState save_state() const;
+  void restore_state(SimulationState state);
 
   /// Number of particle-particle and particle-wall contacts acting now.
   std::size_t active_pair_contacts() const;

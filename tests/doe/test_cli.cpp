@@ -165,7 +165,7 @@ TEST(Cli, DesignWritesCsvWithActualColumns) {
   EXPECT_EQ(t.rows[16][1], "-2");
   EXPECT_EQ(t.rows[16][5], "0.2");
 
-  // The analysis reads the actual levels back from the _actual columns.
+  // Plackett-Burman with a seed: randomised, 12 runs of 11 columns.
   r = run({"doe", "design", "pb", "--factors", "11", "--runs", "12", "--seed", "5", "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto pb = clod::doe::parse_csv(slurp(out), out);

@@ -82,3 +82,64 @@ TEST(RunCommand, BadSceneExitsBeforeWritingAnything) {
 
 }  // namespace
 }  // namespace clod
+
+namespace clod {
+namespace {
+
+/// Rows of the last frame of a particles.csv, as text (bit-exact comparison).
+std::vector<std::string> last_frame(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> rows;
+  std::string line, time;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::string t = line.substr(0, line.find(','));
+    if (t != time) {
+      rows.clear();
+      time = t;
+    }
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+TEST(RunCommand, RestartFromACheckpointIsBitForBitTheUninterruptedRun) {
+  const fs::path dir = scratch("restart");
+  fs::create_directories(dir);
+  // A cohesive, frictional, rolling granular column in a periodic box: contact history matters.
+  std::ofstream(dir / "scene.yaml") << R"(simulation: {time_step: 2.0e-5, end_time: 0.04, gravity: [0, 0, -9.81], seed: 3}
+domain: {min: [0, 0, -0.01], max: [0.02, 0.02, 0.2], periodic: [true, true, false]}
+materials:
+  soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
+interactions:
+  - {materials: [soil, soil], restitution: 0.4, static_friction: 0.5, rolling_friction: 0.2, surface_energy: 0.14, rolling_model: epsd}
+walls:
+  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: soil}
+particles:
+  - box: {min: [0, 0, 0], max: [0.02, 0.02, 0.1]}
+    count: 1500
+    material: soil
+    radius: {distribution: uniform, min: 0.8e-3, max: 1.2e-3}
+    velocity: [0.05, 0, -0.3]
+output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
+)";
+  const std::string scene = (dir / "scene.yaml").string();
+  ASSERT_EQ(run(scene + " --out " + (dir / "whole").string()), 0);
+  ASSERT_EQ(run(scene + " --out " + (dir / "first").string() + " --set simulation.end_time=0.02"), 0);
+  ASSERT_TRUE(fs::exists(dir / "first" / "checkpoint" / "final.ckpt"));
+  ASSERT_TRUE(fs::exists(dir / "whole" / "checkpoint" / "latest.ckpt"));
+  ASSERT_EQ(run(scene + " --out " + (dir / "second").string() + " --restart " +
+                (dir / "first" / "checkpoint" / "final.ckpt").string()),
+            0);
+  const auto whole = last_frame(dir / "whole" / "particles.csv");
+  const auto resumed = last_frame(dir / "second" / "particles.csv");
+  ASSERT_EQ(whole.size(), 1500u);
+  EXPECT_EQ(whole, resumed);
+  // A damaged checkpoint is refused with a clear error, nothing is run.
+  std::ofstream(dir / "bad.ckpt") << "CLODCKPT garbage";
+  EXPECT_EQ(run(scene + " --out " + (dir / "third").string() + " --restart " + (dir / "bad.ckpt").string()), 3);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace clod

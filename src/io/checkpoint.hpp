@@ -1,0 +1,26 @@
+#pragma once
+// Checkpoints: the whole evolving state of a simulation in one binary file, written atomically.
+// Restarting from one continues the run bit for bit. A checkpoint records the Clod version and
+// the file-format version; a checkpoint from another version is refused.
+#include <string>
+
+#include "solver/simulation.hpp"
+
+namespace clod {
+
+inline constexpr std::uint32_t kCheckpointFormat = 1;
+
+/// Writes `state` (and the scene digest it belongs to) to `path` atomically.
+void write_checkpoint(const std::string& path, const SimulationState& state,
+                      const std::string& scene_digest);
+
+struct LoadedCheckpoint {
+  SimulationState state;
+  std::string clod_version;
+  std::string scene_digest;
+};
+
+/// Reads a checkpoint; throws std::runtime_error naming the file and the problem.
+LoadedCheckpoint read_checkpoint(const std::string& path);
+
+}  // namespace clod
