@@ -43,8 +43,11 @@ std::string utc_now() {
 }
 
 nlohmann::json timers_json(const PhaseTimers& t) {
-  return {{"neighbor", t.neighbor},   {"pair_forces", t.pair_forces}, {"reduce", t.reduce},
-          {"integrate", t.integrate}, {"output", t.output}};
+  return {{"neighbor", t.neighbor},
+          {"pair_forces", t.pair_forces},
+          {"reduce", t.reduce},
+          {"integrate", t.integrate},
+          {"output", t.output}};
 }
 
 nlohmann::json state_json(const Simulation& sim) {
@@ -73,9 +76,10 @@ int run_scene(const RunOptions& o) {
   } else {
     LoadedCheckpoint checkpoint = read_checkpoint(o.restart);
     if (checkpoint.scene_digest != digest) {
-      std::fprintf(stderr, "note: %s was written for a different scene text (digest %s); "
-                   "continuing with %s\n", o.restart.c_str(), checkpoint.scene_digest.c_str(),
-                   scene.file.c_str());
+      std::fprintf(stderr,
+                   "note: %s was written for a different scene text (digest %s); "
+                   "continuing with %s\n",
+                   o.restart.c_str(), checkpoint.scene_digest.c_str(), scene.file.c_str());
     }
     sim.restore_state(std::move(checkpoint.state));
   }
@@ -137,7 +141,8 @@ int run_scene(const RunOptions& o) {
   Progress progress(built.end_time, o.quiet);
   try {
     while (sim.step_index() < total_steps) {
-      if (sim.step_index() - first_step == o.warmup_steps) timed_start = std::chrono::steady_clock::now();
+      if (sim.step_index() - first_step == o.warmup_steps)
+        timed_start = std::chrono::steady_clock::now();
       sim.step();
       if (sim.time() >= next_frame - half_dt) {
         frame();
@@ -176,19 +181,22 @@ int run_scene(const RunOptions& o) {
   record["timing"] = {{"warmup_steps", o.warmup_steps},
                       {"timed_steps", timed_steps},
                       {"timed_seconds", timed},
-                      {"particle_steps_per_second", timed > 0 ? n * static_cast<double>(timed_steps) / timed : 0.0}};
+                      {"particle_steps_per_second",
+                       timed > 0 ? n * static_cast<double>(timed_steps) / timed : 0.0}};
   writer.write_run_json(record);
 
   std::printf("clod run: %s\n", scene.file.c_str());
-  std::printf("  %zu particles, %zu walls, %lld steps of %.4g s (%.1f %% of Rayleigh time %.4g s) "
-              "to t = %.4g s\n",
-              sim.particles().size(), sim.walls().size(), total_steps, built.time_step,
-              100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time, sim.time());
-  std::printf("  %.2f s wall on %d threads: %.3g particle-steps/s; %.2f contacts per particle; "
-              "kinetic energy %.4g J; %zu lost\n",
-              wall, omp_get_max_threads(), n * static_cast<double>(total_steps) / std::max(wall, 1e-9),
-              2.0 * static_cast<double>(sim.active_pair_contacts()) / std::max(n, 1.0),
-              sim.kinetic_energy(), sim.lost_particles());
+  std::printf(
+      "  %zu particles, %zu walls, %lld steps of %.4g s (%.1f %% of Rayleigh time %.4g s) "
+      "to t = %.4g s\n",
+      sim.particles().size(), sim.walls().size(), total_steps, built.time_step,
+      100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time, sim.time());
+  std::printf(
+      "  %.2f s wall on %d threads: %.3g particle-steps/s; %.2f contacts per particle; "
+      "kinetic energy %.4g J; %zu lost\n",
+      wall, omp_get_max_threads(), n * static_cast<double>(total_steps) / std::max(wall, 1e-9),
+      2.0 * static_cast<double>(sim.active_pair_contacts()) / std::max(n, 1.0),
+      sim.kinetic_energy(), sim.lost_particles());
   std::printf("  output: %s/ (%zu frames: %s%srun.json, checkpoint/final.ckpt)\n", o.out.c_str(),
               writer.frames(), scene.output.particles_csv ? "particles.csv, " : "",
               scene.output.vtk ? "particles.pvd + particles/*.vtu, " : "");
@@ -239,11 +247,12 @@ void register_validate_command(CLI::App& app) {
       const SceneSpec scene = load_scene(*scene_path, *sets);
       BuiltScene built = build_scene(scene);
       built.simulation->initialize();
-      std::printf("%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
-                  "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
-                  scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
-                  scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
-                  built.rayleigh_time, std::llround(built.end_time / built.time_step));
+      std::printf(
+          "%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
+          "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
+          scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
+          scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
+          built.rayleigh_time, std::llround(built.end_time / built.time_step));
       return 0;
     });
     if (code != 0) throw CLI::RuntimeError(code);

@@ -6,9 +6,9 @@
 namespace clod {
 
 struct ContactHistory {
-  Vec3 tangential;     ///< accumulated tangential displacement xi of i relative to j (m)
-  Vec3 rolling;        ///< EPSD rolling spring torque on i (N m)
-  double bonded = 0.0; ///< 1 once the contact has formed (hysteretic JKR keeps it until delta_c)
+  Vec3 tangential;        ///< accumulated tangential displacement xi of i relative to j (m)
+  Vec3 rolling;           ///< EPSD rolling spring torque on i (N m)
+  double bonded = 0.0;    ///< 1 once the contact has formed (hysteretic JKR keeps it until delta_c)
   double jkr_root = 0.0;  ///< sqrt of the last JKR contact radius, to warm-start the next solve
 };
 

@@ -17,14 +17,14 @@ namespace clod {
 /// Geometry and kinematics of one contact, seen from particle i. A wall is particle j with
 /// R = infinity, m = infinity: r_eff = R_i, m_eff = m_i, arm_j = 0.
 struct ContactInput {
-  Vec3 normal;              ///< unit normal from j to i
-  double overlap = 0.0;     ///< R_i + R_j - distance (m); negative when apart
-  double r_eff = 0.0;       ///< R* (m)
-  double m_eff = 0.0;       ///< m* (kg)
-  double arm_i = 0.0;       ///< distance from i's centre to the contact point (m)
-  double arm_j = 0.0;       ///< distance from j's centre to the contact point (m)
-  Vec3 v_rel;               ///< velocity of i's surface relative to j's at the contact point (m/s)
-  Vec3 omega_i, omega_j;    ///< angular velocities (rad/s)
+  Vec3 normal;            ///< unit normal from j to i
+  double overlap = 0.0;   ///< R_i + R_j - distance (m); negative when apart
+  double r_eff = 0.0;     ///< R* (m)
+  double m_eff = 0.0;     ///< m* (kg)
+  double arm_i = 0.0;     ///< distance from i's centre to the contact point (m)
+  double arm_j = 0.0;     ///< distance from j's centre to the contact point (m)
+  Vec3 v_rel;             ///< velocity of i's surface relative to j's at the contact point (m/s)
+  Vec3 omega_i, omega_j;  ///< angular velocities (rad/s)
   double rolling_inertia = 0.0;  ///< I_r of the EPSD model (kg m^2)
 };
 
@@ -64,7 +64,8 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   } else {
     // Eq. 3 through s = sqrt(a): F = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) s^3.
     const double jp = c.r_eff * p.jkr_root_coef, jq = c.r_eff * c.overlap;
-    double s = history.jkr_root > 0.0 ? jkr_refine_sqrt_contact_radius(history.jkr_root, jp, jq) : -1.0;
+    double s =
+        history.jkr_root > 0.0 ? jkr_refine_sqrt_contact_radius(history.jkr_root, jp, jq) : -1.0;
     if (s < 0.0) s = jkr_sqrt_contact_radius(jp, jq);
     history.jkr_root = s;
     contact_radius = s * s;
@@ -93,9 +94,8 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   history.tangential = rotate_into_tangent_plane(history.tangential, n);
   const double s_t = tangential_stiffness(p.g_star, contact_radius);
   // eta_t = -2 sqrt(5/6) beta sqrt(S_t m*) = eta_n sqrt(S_t / S_n)
-  const Vec3 tangential = mindlin_tangential_force(history.tangential, v_t, dt, s_t,
-                                                   eta_n * p.tangential_damping_ratio,
-                                                   p.friction * load);
+  const Vec3 tangential = mindlin_tangential_force(
+      history.tangential, v_t, dt, s_t, eta_n * p.tangential_damping_ratio, p.friction * load);
   out.force = normal_force * n + tangential;
   const Vec3 n_cross_t = cross(n, tangential);
   out.torque_i = -c.arm_i * n_cross_t;
@@ -122,9 +122,9 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
         const Vec3 omega_roll = omega_rel - dot(omega_rel, n) * n;
         history.rolling = rotate_into_tangent_plane(history.rolling, n);
         const double arm = p.rolling_friction * c.r_eff;
-        const Vec3 torque = epsd_rolling_torque(history.rolling, omega_roll, dt,
-                                                2.25 * s_n * arm * arm, p.rolling_damping,
-                                                c.rolling_inertia, arm * load);
+        const Vec3 torque =
+            epsd_rolling_torque(history.rolling, omega_roll, dt, 2.25 * s_n * arm * arm,
+                                p.rolling_damping, c.rolling_inertia, arm * load);
         out.torque_i += torque;
         out.torque_j -= torque;
         break;

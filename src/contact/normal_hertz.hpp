@@ -9,7 +9,9 @@
 namespace clod {
 
 /// Contact radius of a Hertzian contact (m).
-CLOD_HD double hertz_contact_radius(double r_eff, double overlap) { return std::sqrt(r_eff * overlap); }
+CLOD_HD double hertz_contact_radius(double r_eff, double overlap) {
+  return std::sqrt(r_eff * overlap);
+}
 
 /// Elastic normal force (N, repulsive > 0) for an overlap > 0, given the contact radius a.
 CLOD_HD double hertz_force(double e_star, double r_eff, double contact_radius) {

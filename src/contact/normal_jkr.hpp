@@ -27,7 +27,8 @@ CLOD_HD double jkr_overlap_of_radius(double a, double r_eff, double e_star, doub
 
 /// Elastic + adhesive normal force (N, repulsive > 0) of a JKR contact of radius a (Eq. 3).
 CLOD_HD double jkr_force_of_radius(double a, double r_eff, double e_star, double gamma) {
-  return 4.0 * e_star * a * a * a / (3.0 * r_eff) - 4.0 * std::sqrt(M_PI * gamma * e_star) * a * std::sqrt(a);
+  return 4.0 * e_star * a * a * a / (3.0 * r_eff) -
+         4.0 * std::sqrt(M_PI * gamma * e_star) * a * std::sqrt(a);
 }
 
 /// Contact radius a_c at the end of the cohesive range (Eq. 6, with R*^2).
@@ -71,7 +72,8 @@ CLOD_HD double jkr_sqrt_contact_radius(double p, double q) {
 
 /// The same root by Newton's method from a nearby start (the previous step's root): a few
 /// multiplications instead of the closed form's cube root and square roots. Returns -1 when it
-/// does not converge in four steps or leaves the stable branch; the caller then uses the closed form.
+/// does not converge in four steps or leaves the stable branch; the caller then uses the closed
+/// form.
 CLOD_HD double jkr_refine_sqrt_contact_radius(double s, double p, double q) {
   for (int k = 0; k < 4; ++k) {
     const double s3 = s * s * s;
@@ -87,7 +89,8 @@ CLOD_HD double jkr_refine_sqrt_contact_radius(double s, double p, double q) {
 
 /// Contact radius a >= 0 on the stable branch for an overlap delta >= delta_min.
 CLOD_HD double jkr_contact_radius(double overlap, double r_eff, double e_star, double gamma) {
-  const double s = jkr_sqrt_contact_radius(r_eff * std::sqrt(4.0 * M_PI * gamma / e_star), r_eff * overlap);
+  const double s =
+      jkr_sqrt_contact_radius(r_eff * std::sqrt(4.0 * M_PI * gamma / e_star), r_eff * overlap);
   return s * s;
 }
 

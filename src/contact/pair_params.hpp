@@ -29,10 +29,10 @@ enum class CohesionModel : std::uint8_t {
 
 /// Everything the contact law needs about a material pair. SI units throughout.
 struct PairParams {
-  double e_star = 0.0;            ///< effective Young's modulus E* (Pa)
-  double g_star = 0.0;            ///< effective shear modulus G* (Pa)
-  double beta = 0.0;              ///< damping ratio from restitution, ln e / sqrt(ln^2 e + pi^2) (<= 0)
-  double friction = 0.0;          ///< static (sliding) friction coefficient mu_s
+  double e_star = 0.0;    ///< effective Young's modulus E* (Pa)
+  double g_star = 0.0;    ///< effective shear modulus G* (Pa)
+  double beta = 0.0;      ///< damping ratio from restitution, ln e / sqrt(ln^2 e + pi^2) (<= 0)
+  double friction = 0.0;  ///< static (sliding) friction coefficient mu_s
   double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
   double rolling_damping = 0.3;   ///< EPSD viscous damping ratio eta_r (Ai et al. 2011)
   double surface_energy = 0.0;    ///< JKR surface energy gamma (J/m^2)

@@ -2,9 +2,9 @@
 // Elastic-plastic spring-dashpot rolling resistance ("type C" in Ai, Chen, Rotter & Ooi 2011,
 // Powder Technol. 206, 269; LIGGGHTS `epsd2`-like), suited to static piles because the torque
 // goes to zero with the relative rotation instead of chattering:
-//   k_r = 2.25 S_n mu_r^2 R*^2,  M^k += -k_r w_r dt (w_r in the tangent plane), |M^k| <= mu_r R* |F_n|
-//   M^d = -eta_r 2 sqrt(I_r k_r) w_r while the spring is below the limit, 0 at the limit
-//   I_r = 1 / (1/(I_i + m_i R_i^2) + 1/(I_j + m_j R_j^2))    (moments about the contact point)
+//   k_r = 2.25 S_n mu_r^2 R*^2,  M^k += -k_r w_r dt (w_r in the tangent plane), |M^k| <= mu_r R*
+//   |F_n| M^d = -eta_r 2 sqrt(I_r k_r) w_r while the spring is below the limit, 0 at the limit I_r
+//   = 1 / (1/(I_i + m_i R_i^2) + 1/(I_j + m_j R_j^2))    (moments about the contact point)
 #include <cmath>
 
 #include "math/vec3.hpp"

@@ -15,7 +15,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   temporary += ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot create the file (permissions? disk full?)");
+    if (!out)
+      throw std::runtime_error(path.string() +
+                               ": cannot create the file (permissions? disk full?)");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {

@@ -80,7 +80,8 @@ class Reader {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const SimulationState& s, const std::string& digest) {
+void write_checkpoint(const std::string& path, const SimulationState& s,
+                      const std::string& digest) {
   Writer w;
   for (char c : kMagic) w.value(c);
   w.value(kCheckpointFormat);
@@ -163,11 +164,14 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   s.neighbors.builds = r.value<std::uint64_t>();
   if (!r.done()) throw std::runtime_error(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
-  for (std::size_t size : {p.velocity.size(), p.radius.size(), p.id.size(), s.reference_position.size()}) {
-    if (size != n) throw std::runtime_error(path + ": inconsistent particle arrays; the file is damaged");
+  for (std::size_t size :
+       {p.velocity.size(), p.radius.size(), p.id.size(), s.reference_position.size()}) {
+    if (size != n)
+      throw std::runtime_error(path + ": inconsistent particle arrays; the file is damaged");
   }
   if (s.neighbors.offsets.size() != n + 1) {
-    throw std::runtime_error(path + ": neighbour list does not match the particles; the file is damaged");
+    throw std::runtime_error(path +
+                             ": neighbour list does not match the particles; the file is damaged");
   }
   return out;
 }

@@ -13,9 +13,9 @@ namespace clod {
 
 namespace {
 
-constexpr std::array<const char*, 17> kColumns = {"time", "id", "x", "y", "z", "vx", "vy",
-                                                   "vz", "wx", "wy", "wz", "fx", "fy", "fz",
-                                                   "radius", "material", "tag"};
+constexpr std::array<const char*, 17> kColumns = {"time", "id", "x",      "y",        "z",  "vx",
+                                                  "vy",   "vz", "wx",     "wy",       "wz", "fx",
+                                                  "fy",   "fz", "radius", "material", "tag"};
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -41,7 +41,9 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the particle CSV file");
   std::string line;
-  if (!std::getline(in, line)) throw SceneError(path + ":1: the file is empty; expected the header " + std::string(kParticleCsvHeader));
+  if (!std::getline(in, line))
+    throw SceneError(path + ":1: the file is empty; expected the header " +
+                     std::string(kParticleCsvHeader));
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const auto header = split(line);
   std::array<int, kColumns.size()> column{};
@@ -55,8 +57,8 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
     const bool optional = name[0] == 'v' || name[0] == 'w' || name[0] == 'f' || name == "tag" ||
                           name == "id" || name == "time";
     if (column[c] < 0 && !optional) {
-      throw SceneError(path + ":1: missing column '" + std::string(name) + "'; the header must be " +
-                       kParticleCsvHeader);
+      throw SceneError(path + ":1: missing column '" + std::string(name) +
+                       "'; the header must be " + kParticleCsvHeader);
     }
   }
   std::vector<CsvParticle> rows;
@@ -69,7 +71,8 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
     const auto fields = split(line);
     if (fields.size() != header.size()) {
       throw SceneError(path + ":" + std::to_string(line_number) + ": expected " +
-                       std::to_string(header.size()) + " fields, found " + std::to_string(fields.size()));
+                       std::to_string(header.size()) + " fields, found " +
+                       std::to_string(fields.size()));
     }
     auto number = [&](std::size_t c, double fallback) {
       if (column[c] < 0) return fallback;
@@ -91,7 +94,8 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
     p.force = {number(11, 0), number(12, 0), number(13, 0)};
     p.radius = number(14, 0);
     if (!(p.radius > 0.0)) {
-      throw SceneError(path + ":" + std::to_string(line_number) + ": column 'radius': must be positive");
+      throw SceneError(path + ":" + std::to_string(line_number) +
+                       ": column 'radius': must be positive");
     }
     p.material = std::string(fields[static_cast<std::size_t>(column[15])]);
     p.tag = static_cast<int>(number(16, 0));

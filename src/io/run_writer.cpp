@@ -10,7 +10,8 @@ namespace clod {
 
 void check_output_folder(const std::filesystem::path& dir, bool overwrite) {
   if (!overwrite && std::filesystem::exists(dir / "run.json")) {
-    throw std::runtime_error(dir.string() + ": holds an earlier run (run.json); choose another --out "
+    throw std::runtime_error(dir.string() +
+                             ": holds an earlier run (run.json); choose another --out "
                              "or pass --overwrite to replace it");
   }
 }
@@ -41,7 +42,8 @@ void RunWriter::write_frame(const Simulation& simulation) {
   if (options_.particles_csv) {
     write_particle_csv_frame(csv_, simulation.time(), simulation.particles(), material_names_);
     csv_.flush();
-    if (!csv_) throw std::runtime_error((dir_ / "particles.csv").string() + ": write failed (disk full?)");
+    if (!csv_)
+      throw std::runtime_error((dir_ / "particles.csv").string() + ": write failed (disk full?)");
   }
   if (options_.vtk) {
     char name[64];

@@ -105,9 +105,10 @@ std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const Materi
         request.seed = src.seed.value_or(scene.simulation.seed * 1000003ULL + k);
         const BoxFillResult fill = fill_box(request, centres, radii);
         if (fill.failed > 0) {
-          throw SceneError(src.where + ": could place only " + std::to_string(fill.centres.size()) +
-                           " of " + std::to_string(src.count) +
-                           " non-overlapping particles in the box; enlarge box.min/max or lower count");
+          throw SceneError(
+              src.where + ": could place only " + std::to_string(fill.centres.size()) + " of " +
+              std::to_string(src.count) +
+              " non-overlapping particles in the box; enlarge box.min/max or lower count");
         }
         const int material = index.find(src.material, src.where + ".material");
         for (std::size_t p = 0; p < fill.centres.size(); ++p) {
@@ -165,8 +166,8 @@ BuiltScene build_scene(const SceneSpec& scene) {
   built.rayleigh_time = INFINITY;
   for (const ParticleSpec& p : particles) {
     const Material& m = table.material(p.material);
-    built.rayleigh_time =
-        std::min(built.rayleigh_time, rayleigh_time(p.radius, m.density, m.shear_modulus, m.poisson));
+    built.rayleigh_time = std::min(built.rayleigh_time,
+                                   rayleigh_time(p.radius, m.density, m.shear_modulus, m.poisson));
   }
   const SimulationSpec& sim = scene.simulation;
   if (sim.time_step) {
@@ -183,12 +184,14 @@ BuiltScene build_scene(const SceneSpec& scene) {
     }
   } else {
     if (!std::isfinite(built.rayleigh_time)) {
-      throw SceneError(scene.file + ": simulation.time_step: auto needs particles to estimate the "
+      throw SceneError(scene.file +
+                       ": simulation.time_step: auto needs particles to estimate the "
                        "Rayleigh time; give a time_step in seconds");
     }
     if (sim.rayleigh_fraction > kMaxRayleighFraction && !sim.allow_large_time_step) {
       throw SceneError(scene.file + ": simulation.rayleigh_fraction: above " +
-                       fixed(kMaxRayleighFraction) + "; lower it or set allow_large_time_step: true");
+                       fixed(kMaxRayleighFraction) +
+                       "; lower it or set allow_large_time_step: true");
     }
     built.time_step = sim.rayleigh_fraction * built.rayleigh_time;
   }
@@ -199,7 +202,8 @@ BuiltScene build_scene(const SceneSpec& scene) {
   settings.gravity = sim.gravity;
   settings.skin = sim.skin;
   settings.sort_every = sim.sort_every;
-  built.simulation = std::make_unique<Simulation>(std::move(table), scene.domain, std::move(walls), settings);
+  built.simulation =
+      std::make_unique<Simulation>(std::move(table), scene.domain, std::move(walls), settings);
   for (const ParticleSpec& p : particles) {
     if (scene.domain.outside(p.position)) {
       throw SceneError(scene.file + ": particles: a particle at (" + fixed(p.position.x) + ", " +

@@ -15,6 +15,7 @@ std::string located_message(const std::string& file, int line, const std::string
                             const std::string& message);
 
 /// The candidate closest to `word` by edit distance, or "" if none is close.
-std::string closest_word(const std::string& word, const std::initializer_list<const char*>& candidates);
+std::string closest_word(const std::string& word,
+                         const std::initializer_list<const char*>& candidates);
 
 }  // namespace clod

@@ -17,7 +17,8 @@ std::string where(const YamlReader& r) {
 void apply_override(YAML::Node root, const std::string& assignment, const std::string& file) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw SceneError(file + ": --set '" + assignment + "': expected KEY=VALUE, e.g. simulation.end_time=0.5");
+    throw SceneError(file + ": --set '" + assignment +
+                     "': expected KEY=VALUE, e.g. simulation.end_time=0.5");
   }
   const std::string key = assignment.substr(0, eq);
   YAML::Node value;
@@ -38,7 +39,8 @@ void apply_override(YAML::Node root, const std::string& assignment, const std::s
     if (index && current.IsSequence()) {
       const std::size_t i = std::stoul(p);
       if (i >= current.size()) {
-        throw SceneError(file + ": --set " + key + ": list has " + std::to_string(current.size()) + " entries");
+        throw SceneError(file + ": --set " + key + ": list has " + std::to_string(current.size()) +
+                         " entries");
       }
       chain.push_back(current[i]);
     } else {
@@ -134,14 +136,15 @@ SizeDistribution parse_size(const YamlReader& parent) {
     s.min = r.positive("min");
     s.max = r.positive("max");
   } else if (kind == "normal" || kind == "lognormal") {
-    s.kind = kind == "normal" ? SizeDistribution::Kind::kNormal : SizeDistribution::Kind::kLogNormal;
+    s.kind =
+        kind == "normal" ? SizeDistribution::Kind::kNormal : SizeDistribution::Kind::kLogNormal;
     s.mean = r.positive("mean");
     s.std = r.non_negative("std", 0.0);
     s.min = r.positive("min", s.mean * 0.5);
     s.max = r.positive("max", s.mean * 1.5);
   } else {
-    r.fail("distribution", "unknown distribution '" + kind +
-                               "'; use uniform, volume_factor, normal or lognormal");
+    r.fail("distribution",
+           "unknown distribution '" + kind + "'; use uniform, volume_factor, normal or lognormal");
   }
   if (s.max < s.min) r.fail("max", "must not be below min");
   return s;
@@ -154,7 +157,8 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
     r.allow_only({"csv", "material", "tag"});
     p.kind = ParticleSourceSpec::Kind::kCsv;
     const std::filesystem::path csv = r.text("csv");
-    p.csv_path = csv.is_absolute() ? csv.string() : (std::filesystem::path(scene_dir) / csv).string();
+    p.csv_path =
+        csv.is_absolute() ? csv.string() : (std::filesystem::path(scene_dir) / csv).string();
     p.material = r.text("material", "");
     p.tag = static_cast<int>(r.integer("tag", -1));
     if (!std::filesystem::exists(p.csv_path)) r.fail("csv", "file not found: " + p.csv_path);
@@ -179,7 +183,8 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
     const double r_max = p.size.max_radius();
     for (int a = 0; a < 3; ++a) {
       if (p.box_max[a] - p.box_min[a] < 2.0 * r_max) {
-        box.fail("max", "box is thinner than one particle diameter along " + std::string(1, "xyz"[a]));
+        box.fail("max",
+                 "box is thinner than one particle diameter along " + std::string(1, "xyz"[a]));
       }
     }
   } else {
@@ -232,7 +237,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   } catch (const YAML::ParserException& e) {
     throw SceneError(located_message(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
   }
-  if (!root.IsMap()) throw SceneError(file + ": a scene is a YAML mapping (simulation:, materials:, ...)");
+  if (!root.IsMap())
+    throw SceneError(file + ": a scene is a YAML mapping (simulation:, materials:, ...)");
   for (const std::string& o : overrides) apply_override(root, o, file);
 
   SceneSpec scene;
@@ -243,7 +249,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   const std::string scene_dir = std::filesystem::path(file).parent_path().string();
 
   const YamlReader top(root, "", file);
-  top.allow_only({"simulation", "domain", "materials", "interactions", "walls", "particles", "output"});
+  top.allow_only(
+      {"simulation", "domain", "materials", "interactions", "walls", "particles", "output"});
   scene.simulation = parse_simulation(top.child("simulation"));
   if (top.has("domain")) scene.domain = parse_domain(top.child("domain"));
 
@@ -253,7 +260,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     const std::string name = entry.first.as<std::string>();
     const YamlReader m(entry.second, "materials." + name, file);
     m.allow_only({"density", "shear_modulus", "poisson"});
-    Material material{name, m.positive("density"), m.positive("shear_modulus"), m.number("poisson")};
+    Material material{name, m.positive("density"), m.positive("shear_modulus"),
+                      m.number("poisson")};
     if (material.poisson <= -1.0 || material.poisson >= 0.5) {
       m.fail("poisson", "must lie in (-1, 0.5)");
     }

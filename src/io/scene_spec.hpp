@@ -36,7 +36,7 @@ struct WallSpec {
   Vec3 point, normal;  ///< plane: a point and the normal towards the particles
   Vec3 min, max;       ///< box: particles inside
   std::string material;
-  std::string where;   ///< "file:line" for later errors
+  std::string where;  ///< "file:line" for later errors
 };
 
 struct ParticleSourceSpec {
@@ -58,15 +58,15 @@ struct ParticleSourceSpec {
 };
 
 struct OutputSpec {
-  double interval = 0.0;       ///< s between frames; 0 = only the first and last state
-  bool particles_csv = true;   ///< DIR/particles.csv
-  bool vtk = false;            ///< DIR/particles/*.vtu + particles.pvd
+  double interval = 0.0;             ///< s between frames; 0 = only the first and last state
+  bool particles_csv = true;         ///< DIR/particles.csv
+  bool vtk = false;                  ///< DIR/particles/*.vtu + particles.pvd
   double checkpoint_interval = 0.0;  ///< s between DIR/checkpoint/latest.ckpt; 0 = final only
 };
 
 struct SceneSpec {
-  std::string file;       ///< path of the scene file
-  std::string resolved;   ///< the scene as YAML after --set overrides (copied to DIR/scene.yaml)
+  std::string file;      ///< path of the scene file
+  std::string resolved;  ///< the scene as YAML after --set overrides (copied to DIR/scene.yaml)
   SimulationSpec simulation;
   Domain domain;
   std::vector<Material> materials;

@@ -37,7 +37,8 @@ std::string particles_vtu(const Particles& p) {
   xml << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-      << n << "\" NumberOfCells=\"" << n << "\">\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+      << n << "\" NumberOfCells=\"" << n
+      << "\">\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
   auto array = [&](const char* type, const char* name, int components, std::uint64_t offset) {
     xml << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
         << components << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
@@ -47,12 +48,14 @@ std::string particles_vtu(const Particles& p) {
   array("Int32", "material", 1, data.add(p.material.data(), n));
   array("Int32", "tag", 1, data.add(p.tag.data(), n));
   static_assert(sizeof(Vec3) == 3 * sizeof(double));
-  array("Float64", "velocity", 3, data.add(reinterpret_cast<const double*>(p.velocity.data()), 3 * n));
+  array("Float64", "velocity", 3,
+        data.add(reinterpret_cast<const double*>(p.velocity.data()), 3 * n));
   array("Float64", "angular_velocity", 3,
         data.add(reinterpret_cast<const double*>(p.angular_velocity.data()), 3 * n));
   array("Float64", "force", 3, data.add(reinterpret_cast<const double*>(p.force.data()), 3 * n));
   xml << "</PointData>\n<Points>\n";
-  array("Float64", "position", 3, data.add(reinterpret_cast<const double*>(p.position.data()), 3 * n));
+  array("Float64", "position", 3,
+        data.add(reinterpret_cast<const double*>(p.position.data()), 3 * n));
   xml << "</Points>\n<Cells>\n";
   std::vector<std::int64_t> connectivity(n), offsets(n);
   for (std::size_t i = 0; i < n; ++i) {

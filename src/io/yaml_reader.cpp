@@ -80,7 +80,9 @@ double YamlReader::as_number() const {
   return value;
 }
 
-double YamlReader::number(const char* key) const { return child(key).as_number(); }
+double YamlReader::number(const char* key) const {
+  return child(key).as_number();
+}
 
 double YamlReader::number(const char* key, double fallback) const {
   return has(key) ? number(key) : fallback;

@@ -16,19 +16,22 @@ struct Quat {
 
 /// Hamilton product: rotate(a * b, v) == rotate(a, rotate(b, v)).
 CLOD_HD Quat operator*(const Quat& a, const Quat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
-CLOD_HD Quat multiply(const Quat& a, const Quat& b) { return a * b; }
+CLOD_HD Quat multiply(const Quat& a, const Quat& b) {
+  return a * b;
+}
 
 CLOD_HD bool operator==(const Quat& a, const Quat& b) {
   return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
 /// q* = (w, −v): the inverse rotation of a unit quaternion.
-CLOD_HD Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+CLOD_HD Quat conjugate(const Quat& q) {
+  return {q.w, -q.x, -q.y, -q.z};
+}
 
 CLOD_HD double norm(const Quat& q) {
   return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);

@@ -9,9 +9,9 @@
 namespace clod {
 
 struct Domain {
-  bool bounded = false;              ///< false: open space, no wrapping, nothing is lost
-  Vec3 min, max;                     ///< m (meaningful when bounded)
-  std::array<bool, 3> periodic{};   ///< per axis; needs bounded
+  bool bounded = false;            ///< false: open space, no wrapping, nothing is lost
+  Vec3 min, max;                   ///< m (meaningful when bounded)
+  std::array<bool, 3> periodic{};  ///< per axis; needs bounded
 
   double length(int axis) const { return max[axis] - min[axis]; }
   bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }

@@ -21,7 +21,8 @@ class PlacementGrid {
     // Coarsen until the grid is at most a few cells per expected sphere.
     while (static_cast<double>(dims_[0]) * dims_[1] * dims_[2] > 8.0 * expected + 4096.0) {
       cell_ *= 1.5;
-      for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / cell_)) + 3;
+      for (int a = 0; a < 3; ++a)
+        dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / cell_)) + 3;
     }
     cells_.resize(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]);
   }
@@ -41,8 +42,10 @@ class PlacementGrid {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int cx = base[0] + dx, cy = base[1] + dy, cz = base[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims_[0] || cy >= dims_[1] || cz >= dims_[2]) continue;
-          for (std::uint32_t k : cells_[static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx)]) {
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims_[0] || cy >= dims_[1] || cz >= dims_[2])
+            continue;
+          for (std::uint32_t k :
+               cells_[static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx)]) {
             const double reach = r + radii_[k];
             if (norm2(x - centres_[k]) < reach * reach) return false;
           }

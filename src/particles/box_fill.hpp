@@ -10,8 +10,8 @@
 namespace clod {
 
 struct BoxFillRequest {
-  Vec3 min, max;               ///< region the sphere centres and surfaces stay inside (m)
-  std::size_t count = 0;       ///< how many spheres
+  Vec3 min, max;          ///< region the sphere centres and surfaces stay inside (m)
+  std::size_t count = 0;  ///< how many spheres
   SizeDistribution size;
   std::uint64_t seed = 1;
   int attempts_per_particle = 1000;

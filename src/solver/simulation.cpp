@@ -73,7 +73,8 @@ void Simulation::rebuild() {
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   const double extra = skin_ + cohesive_gap_bound_;
   const double cell_size = 2.0 * r_max + extra;
-  const bool sort = neighbors_.builds() % static_cast<std::size_t>(std::max(1, settings_.sort_every)) == 0;
+  const bool sort =
+      neighbors_.builds() % static_cast<std::size_t>(std::max(1, settings_.sort_every)) == 0;
   if (sort && !order.empty()) {
     CellGrid grid;
     grid.build(particles_.position, domain_, cell_size);
@@ -89,7 +90,8 @@ void Simulation::rebuild() {
     particles_.reorder(order);
     std::vector<ContactHistory> history(order.size() * walls);
     for (std::size_t k = 0; k < order.size(); ++k) {
-      for (std::size_t w = 0; w < walls; ++w) history[k * walls + w] = wall_history_[order[k] * walls + w];
+      for (std::size_t w = 0; w < walls; ++w)
+        history[k * walls + w] = wall_history_[order[k] * walls + w];
     }
     wall_history_.swap(history);
   }
@@ -156,7 +158,8 @@ void Simulation::compute_pair_forces(double history_dt) {
       c.arm_j = rj - 0.5 * c.overlap;
       c.omega_i = p.angular_velocity[i];
       c.omega_j = p.angular_velocity[j];
-      c.v_rel = p.velocity[i] - p.velocity[j] - cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
+      c.v_rel = p.velocity[i] - p.velocity[j] -
+                cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
       if (params.rolling == RollingModel::kEpsd) {
         const double ii = p.inertia[i] + p.mass[i] * ri * ri;
         const double ij = p.inertia[j] + p.mass[j] * rj * rj;
@@ -261,9 +264,9 @@ void Simulation::step() {
 }
 
 SimulationState Simulation::save_state() const {
-  return {time_,      step_,         skin_,         lost_,
-          particles_, reference_position_, listed_count_, wall_history_,
-          neighbors_.save()};
+  return {time_,         step_,         skin_,
+          lost_,         particles_,    reference_position_,
+          listed_count_, wall_history_, neighbors_.save()};
 }
 
 void Simulation::restore_state(SimulationState state) {
@@ -316,7 +319,8 @@ double Simulation::kinetic_energy() const {
   double energy = 0.0;
   const Particles& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    energy += 0.5 * p.mass[i] * norm2(p.velocity[i]) + 0.5 * p.inertia[i] * norm2(p.angular_velocity[i]);
+    energy +=
+        0.5 * p.mass[i] * norm2(p.velocity[i]) + 0.5 * p.inertia[i] * norm2(p.angular_velocity[i]);
   }
   return energy;
 }

@@ -33,10 +33,10 @@ struct SimulationState {
 };
 
 struct SimulationSettings {
-  double time_step = 1e-6;     ///< s
-  Vec3 gravity{0, 0, -9.81};   ///< m/s^2
-  double skin = 0.0;           ///< neighbour skin (m); 0 = 10 % of the smallest radius
-  int sort_every = 20;         ///< spatially sort particles every this many rebuilds
+  double time_step = 1e-6;    ///< s
+  Vec3 gravity{0, 0, -9.81};  ///< m/s^2
+  double skin = 0.0;          ///< neighbour skin (m); 0 = 10 % of the smallest radius
+  int sort_every = 20;        ///< spatially sort particles every this many rebuilds
 };
 
 class Simulation {

@@ -39,7 +39,8 @@ TEST(ContactLaw, HertzNormalForceAtRest) {
   const double delta = 1e-6;
   const ContactOutput out = evaluate_contact(p, resting(delta), h, 1e-7);
   EXPECT_TRUE(out.active);
-  EXPECT_NEAR(out.force.z / (4.0 / 3.0 * p.e_star * std::sqrt(2.5e-3) * std::pow(delta, 1.5)), 1.0, 1e-12);
+  EXPECT_NEAR(out.force.z / (4.0 / 3.0 * p.e_star * std::sqrt(2.5e-3) * std::pow(delta, 1.5)), 1.0,
+              1e-12);
   EXPECT_EQ(out.force.x, 0.0);
   ContactHistory apart;
   EXPECT_FALSE(evaluate_contact(p, resting(-1e-9), apart, 1e-7).active);

@@ -22,13 +22,15 @@ TEST(MaterialTable, EffectiveModuliOfEqualMaterials) {
 TEST(MaterialTable, WallOfMuchStifferMaterialLeavesSoilModulus) {
   const Material soil{"soil", 2600.0, 1.0e6, 0.36};
   const Material steel{"steel", 7800.0, 7.0e10, 0.30};
-  EXPECT_NEAR(effective_youngs_modulus(soil, steel) / (soil.youngs_modulus() / (1 - 0.36 * 0.36)), 1.0, 1e-4);
+  EXPECT_NEAR(effective_youngs_modulus(soil, steel) / (soil.youngs_modulus() / (1 - 0.36 * 0.36)),
+              1.0, 1e-4);
 }
 
 TEST(MaterialTable, BetaFromRestitution) {
   EXPECT_DOUBLE_EQ(beta_from_restitution(1.0), 0.0);
   const double e = 0.4;
-  EXPECT_NEAR(beta_from_restitution(e), std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI), 1e-15);
+  EXPECT_NEAR(beta_from_restitution(e),
+              std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI), 1e-15);
   EXPECT_NEAR(beta_from_restitution(0.4), -0.2799, 1e-4);  // peers' params.py
 }
 

@@ -21,7 +21,8 @@ const double kPi = M_PI;
 TEST(JkrClosedForms, CriticalRadiusGivesPullOutForceAndCriticalOverlap) {
   const double a_c = jkr_critical_radius(kReff, kEStar, kGamma);
   // Eq. 7: F(a_c) = -3/2 pi gamma R*
-  EXPECT_NEAR(jkr_force_of_radius(a_c, kReff, kEStar, kGamma) / (-1.5 * kPi * kGamma * kReff), 1.0, 1e-12);
+  EXPECT_NEAR(jkr_force_of_radius(a_c, kReff, kEStar, kGamma) / (-1.5 * kPi * kGamma * kReff), 1.0,
+              1e-12);
   // Eq. 5: delta_c = delta(a_c) = -2.5449 u
   EXPECT_NEAR(jkr_critical_overlap(kReff, kEStar, kGamma) / kUnit, -2.544925779, 1e-8);
   EXPECT_NEAR(kJkrCriticalGapFactor, 2.544925779, 1e-8);
@@ -30,7 +31,8 @@ TEST(JkrClosedForms, CriticalRadiusGivesPullOutForceAndCriticalOverlap) {
 TEST(JkrClosedForms, ContactRadiusInvertsEquationFour) {
   for (double x : {20.0, 5.0, 1.0, 0.1, 0.0, -0.5, -1.2285, -2.0, -2.5, -2.5449}) {
     const double a = jkr_contact_radius(x * kUnit, kReff, kEStar, kGamma);
-    EXPECT_NEAR(jkr_overlap_of_radius(a, kReff, kEStar, kGamma) / kUnit, x, 1e-9) << "delta/u = " << x;
+    EXPECT_NEAR(jkr_overlap_of_radius(a, kReff, kEStar, kGamma) / kUnit, x, 1e-9)
+        << "delta/u = " << x;
     // Stable branch: d delta / d a > 0, i.e. a^3 > pi gamma R*^2 / (4 E*).
     EXPECT_GT(a * a * a, kPi * kGamma * kReff * kReff / (4.0 * kEStar)) << x;
   }
@@ -44,11 +46,13 @@ TEST(JkrClosedForms, ZeroLoadMaximumTensionAndLargeOverlapLimit) {
   EXPECT_NEAR(jkr_force_of_radius(a, kReff, kEStar, kGamma) / (kPi * kGamma * kReff), 0.0, 1e-9);
   // Maximum tension 3 pi gamma R* at delta = -1.2285 u.
   const double a_t = jkr_contact_radius(-1.228459 * kUnit, kReff, kEStar, kGamma);
-  EXPECT_NEAR(jkr_force_of_radius(a_t, kReff, kEStar, kGamma) / (-3.0 * kPi * kGamma * kReff), 1.0, 1e-6);
+  EXPECT_NEAR(jkr_force_of_radius(a_t, kReff, kEStar, kGamma) / (-3.0 * kPi * kGamma * kReff), 1.0,
+              1e-6);
   // Far into contact JKR tends to Hertz: the adhesive term shrinks relative to the elastic one.
   const double delta = 1000.0 * kUnit;
   const double hertz = 4.0 / 3.0 * kEStar * std::sqrt(kReff) * std::pow(delta, 1.5);
-  const double jkr = jkr_force_of_radius(jkr_contact_radius(delta, kReff, kEStar, kGamma), kReff, kEStar, kGamma);
+  const double jkr =
+      jkr_force_of_radius(jkr_contact_radius(delta, kReff, kEStar, kGamma), kReff, kEStar, kGamma);
   EXPECT_NEAR(jkr / hertz, 1.0, 0.01);
   EXPECT_LT(jkr, hertz);
 }

@@ -17,7 +17,8 @@ namespace clod {
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("clod_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("clod_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -36,7 +37,9 @@ std::string read(const fs::path& p) {
 
 TEST(RunCommand, HeadOnGlassSceneRunsAsWritten) {
   const fs::path out = scratch("head_on");
-  ASSERT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass.yaml --out " + out.string()), 0);
+  ASSERT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass.yaml --out " +
+                out.string()),
+            0);
   const nlohmann::json record = nlohmann::json::parse(read(out / "run.json"));
   EXPECT_EQ(record["status"], "finished");
   EXPECT_EQ(record["final"]["particle_count"], 2);
@@ -58,14 +61,18 @@ TEST(RunCommand, HeadOnGlassSceneRunsAsWritten) {
 
 TEST(RunCommand, WallSceneWritesVtkSeries) {
   const fs::path out = scratch("wall");
-  ASSERT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass_wall.yaml --out " + out.string()), 0);
+  ASSERT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass_wall.yaml --out " +
+                out.string()),
+            0);
   EXPECT_TRUE(fs::exists(out / "particles.pvd"));
   EXPECT_TRUE(fs::exists(out / "particles" / "particles_000000.vtu"));
   const std::string vtu = read(out / "particles" / "particles_000200.vtu");
   EXPECT_NE(vtu.find("NumberOfPoints=\"2\""), std::string::npos);
   EXPECT_NE(read(out / "particles.pvd").find("particles/particles_000200.vtu"), std::string::npos);
   // A second run into the same folder is refused: nothing of the first is lost.
-  EXPECT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass_wall.yaml --out " + out.string()), 3);
+  EXPECT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass_wall.yaml --out " +
+                out.string()),
+            3);
   EXPECT_TRUE(fs::exists(out / "particles" / "particles_000200.vtu"));
   fs::remove_all(out);
 }
@@ -73,7 +80,8 @@ TEST(RunCommand, WallSceneWritesVtkSeries) {
 TEST(RunCommand, BadSceneExitsBeforeWritingAnything) {
   const fs::path dir = scratch("bad");
   fs::create_directories(dir);
-  std::ofstream(dir / "bad.yaml") << "simulation: {end_time: 1}\nmaterials: {}\ninteractions: []\nparticles: []\nbogus: 1\n";
+  std::ofstream(dir / "bad.yaml")
+      << "simulation: {end_time: 1}\nmaterials: {}\ninteractions: []\nparticles: []\nbogus: 1\n";
   const fs::path out = dir / "out";
   EXPECT_EQ(run((dir / "bad.yaml").string() + " --out " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
@@ -107,7 +115,8 @@ TEST(RunCommand, RestartFromACheckpointIsBitForBitTheUninterruptedRun) {
   const fs::path dir = scratch("restart");
   fs::create_directories(dir);
   // A cohesive, frictional, rolling granular column in a periodic box: contact history matters.
-  std::ofstream(dir / "scene.yaml") << R"(simulation: {time_step: 2.0e-5, end_time: 0.04, gravity: [0, 0, -9.81], seed: 3}
+  std::ofstream(dir / "scene.yaml")
+      << R"(simulation: {time_step: 2.0e-5, end_time: 0.04, gravity: [0, 0, -9.81], seed: 3}
 domain: {min: [0, 0, -0.01], max: [0.02, 0.02, 0.2], periodic: [true, true, false]}
 materials:
   soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
@@ -125,7 +134,8 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
 )";
   const std::string scene = (dir / "scene.yaml").string();
   ASSERT_EQ(run(scene + " --out " + (dir / "whole").string()), 0);
-  ASSERT_EQ(run(scene + " --out " + (dir / "first").string() + " --set simulation.end_time=0.02"), 0);
+  ASSERT_EQ(run(scene + " --out " + (dir / "first").string() + " --set simulation.end_time=0.02"),
+            0);
   ASSERT_TRUE(fs::exists(dir / "first" / "checkpoint" / "final.ckpt"));
   ASSERT_TRUE(fs::exists(dir / "whole" / "checkpoint" / "latest.ckpt"));
   ASSERT_EQ(run(scene + " --out " + (dir / "second").string() + " --restart " +
@@ -137,7 +147,9 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   EXPECT_EQ(whole, resumed);
   // A damaged checkpoint is refused with a clear error, nothing is run.
   std::ofstream(dir / "bad.ckpt") << "CLODCKPT garbage";
-  EXPECT_EQ(run(scene + " --out " + (dir / "third").string() + " --restart " + (dir / "bad.ckpt").string()), 3);
+  EXPECT_EQ(run(scene + " --out " + (dir / "third").string() + " --restart " +
+                (dir / "bad.ckpt").string()),
+            3);
   fs::remove_all(dir);
 }
 

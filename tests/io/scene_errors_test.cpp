@@ -59,22 +59,27 @@ TEST(SceneErrors, WrongType) {
 }
 
 TEST(SceneErrors, NegativeRadius) {
-  const std::string e = error_of(replace(kGood, "radius: 0.005, position: [0, 0, 0]", "radius: -0.005, position: [0, 0, 0]"));
+  const std::string e = error_of(
+      replace(kGood, "radius: 0.005, position: [0, 0, 0]", "radius: -0.005, position: [0, 0, 0]"));
   EXPECT_NE(e.find("bad.yaml:7:"), std::string::npos) << e;
   EXPECT_NE(e.find("particles[0].radius"), std::string::npos) << e;
   EXPECT_NE(e.find("positive"), std::string::npos) << e;
 }
 
 TEST(SceneErrors, UnknownMaterial) {
-  const std::string e = error_of(replace(kGood, "{material: glass, radius: 0.005, position: [0, 0, 0]", "{material: sand, radius: 0.005, position: [0, 0, 0]"));
+  const std::string e =
+      error_of(replace(kGood, "{material: glass, radius: 0.005, position: [0, 0, 0]",
+                       "{material: sand, radius: 0.005, position: [0, 0, 0]"));
   EXPECT_NE(e.find("bad.yaml:7"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown material 'sand'"), std::string::npos) << e;
   EXPECT_NE(e.find("glass"), std::string::npos) << e;
 }
 
 TEST(SceneErrors, PairWithoutInteraction) {
-  const std::string text = replace(kGood, "  glass: {density", "  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.3}\n  glass: {density") +
-                           "walls:\n  - {type: plane, point: [0, 0, -0.005], normal: [0, 0, 1], material: steel}\n";
+  const std::string text =
+      replace(kGood, "  glass: {density",
+              "  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.3}\n  glass: {density") +
+      "walls:\n  - {type: plane, point: [0, 0, -0.005], normal: [0, 0, 1], material: steel}\n";
   const std::string e = error_of(text);
   EXPECT_NE(e.find("[glass, steel]"), std::string::npos) << e;
   EXPECT_NE(e.find("interactions"), std::string::npos) << e;
@@ -89,30 +94,36 @@ TEST(SceneErrors, TimeStepAboveStableLimitIsRefusedUnlessAllowed) {
 }
 
 TEST(SceneErrors, AutoTimeStepIsTwentyPercentOfRayleigh) {
-  const SceneSpec scene = parse_scene(replace(kGood, "time_step: 1.0e-7", "time_step: auto"), "auto.yaml");
+  const SceneSpec scene =
+      parse_scene(replace(kGood, "time_step: 1.0e-7", "time_step: auto"), "auto.yaml");
   const BuiltScene built = build_scene(scene);
   EXPECT_NEAR(built.time_step / built.rayleigh_time, 0.2, 1e-12);
   // T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) for R = 5 mm glass
-  EXPECT_NEAR(built.rayleigh_time, M_PI * 0.005 * std::sqrt(2500 / 2.6e10) / (0.1631 * 0.25 + 0.8766), 1e-15);
+  EXPECT_NEAR(built.rayleigh_time,
+              M_PI * 0.005 * std::sqrt(2500 / 2.6e10) / (0.1631 * 0.25 + 0.8766), 1e-15);
 }
 
 TEST(SceneErrors, OverridesApplyAndAreChecked) {
-  const SceneSpec scene = parse_scene(kGood, "good.yaml", {"simulation.end_time=0.5", "particles.1.radius=0.004"});
+  const SceneSpec scene =
+      parse_scene(kGood, "good.yaml", {"simulation.end_time=0.5", "particles.1.radius=0.004"});
   EXPECT_DOUBLE_EQ(scene.simulation.end_time, 0.5);
   EXPECT_DOUBLE_EQ(scene.particles[1].radius, 0.004);
   EXPECT_NE(error_of(kGood, {"particles.7.radius=1"}).find("--set"), std::string::npos);
 }
 
 TEST(SceneErrors, MissingCsvFileNamesThePath) {
-  const std::string e = error_of(replace(kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
-                                         "  - {csv: no_such_bed.csv}"));
+  const std::string e = error_of(replace(
+      kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+      "  - {csv: no_such_bed.csv}"));
   EXPECT_NE(e.find("no_such_bed.csv"), std::string::npos) << e;
   EXPECT_NE(e.find("particles[0].csv"), std::string::npos) << e;
 }
 
 TEST(SceneErrors, BoxThatCannotHoldItsParticles) {
-  const std::string e = error_of(replace(kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
-                                         "  - {box: {min: [1, 1, 1], max: [1.03, 1.03, 1.03]}, count: 500, material: glass, radius: 0.005}"));
+  const std::string e = error_of(replace(
+      kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+      "  - {box: {min: [1, 1, 1], max: [1.03, 1.03, 1.03]}, count: 500, material: glass, radius: "
+      "0.005}"));
   EXPECT_NE(e.find("could place only"), std::string::npos) << e;
 }
 

@@ -22,13 +22,15 @@ Cloud random_cloud(std::size_t n, const Domain& d, std::uint64_t seed) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Cloud c;
   for (std::size_t i = 0; i < n; ++i) {
-    c.x.push_back({d.min.x + u(rng) * d.length(0), d.min.y + u(rng) * d.length(1), d.min.z + u(rng) * d.length(2)});
+    c.x.push_back({d.min.x + u(rng) * d.length(0), d.min.y + u(rng) * d.length(1),
+                   d.min.z + u(rng) * d.length(2)});
     c.r.push_back(0.8e-3 + 0.4e-3 * u(rng));
   }
   return c;
 }
 
-std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force(const Cloud& c, const Domain& d, double extra) {
+std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force(const Cloud& c, const Domain& d,
+                                                              double extra) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::uint32_t i = 0; i < c.x.size(); ++i)
     for (std::uint32_t j = i + 1; j < c.x.size(); ++j) {
@@ -96,7 +98,8 @@ TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   // Label every pair's history with the pair's identity (slot i, slot j).
   for (std::size_t i = 0; i < c.x.size(); ++i)
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
-      list.history()[k] = {{static_cast<double>(i), static_cast<double>(list.partner(k)), 0}, {}, 1.0};
+      list.history()[k] = {
+          {static_cast<double>(i), static_cast<double>(list.partner(k)), 0}, {}, 1.0};
   // Reverse the slots: new slot s holds old slot n-1-s, so every pair's orientation flips.
   const std::size_t n = c.x.size();
   std::vector<std::size_t> old_slot(n);
@@ -111,7 +114,8 @@ TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const ContactHistory& h = list.history()[k];
-      const double oi = static_cast<double>(old_slot[i]), oj = static_cast<double>(old_slot[list.partner(k)]);
+      const double oi = static_cast<double>(old_slot[i]),
+                   oj = static_cast<double>(old_slot[list.partner(k)]);
       // Stored as (lower old slot, higher old slot), seen now from the other side: negated.
       EXPECT_EQ(h.tangential.x, -std::min(oi, oj));
       EXPECT_EQ(h.tangential.y, -std::max(oi, oj));

@@ -30,7 +30,8 @@ Domain periodic_x(double length) {
 
 /// Relative velocity after a head-on collision of two spheres placed around x = centre.
 double rebound(double centre, double length) {
-  auto sim = test::make_simulation({test::glass()}, frictionless(0.5), {}, 2e-8, {}, periodic_x(length));
+  auto sim =
+      test::make_simulation({test::glass()}, frictionless(0.5), {}, 2e-8, {}, periodic_x(length));
   const double r = 5e-3;
   Vec3 a{centre - r - 5e-7, 0, 0}, b{centre + r + 5e-7, 0, 0};
   sim->domain().wrap(a);

@@ -10,9 +10,15 @@
 
 namespace clod::test {
 
-inline Material soil() { return {"soil", 2600.0, 1.0e6, 0.36}; }
-inline Material glass() { return {"glass", 2500.0, 2.6e10, 0.25}; }
-inline Material steel() { return {"steel", 7800.0, 7.0e10, 0.30}; }
+inline Material soil() {
+  return {"soil", 2600.0, 1.0e6, 0.36};
+}
+inline Material glass() {
+  return {"glass", 2500.0, 2.6e10, 0.25};
+}
+inline Material steel() {
+  return {"steel", 7800.0, 7.0e10, 0.30};
+}
 
 /// A simulation with materials[0] for particles and (optionally) materials[1] for walls,
 /// the same interaction for every pair.
@@ -33,6 +39,8 @@ inline ParticleSpec sphere(Vec3 x, double r, Vec3 v = {}, Vec3 w = {}, int mater
   return {x, v, w, r, material, 0};
 }
 
-inline double sphere_mass(double density, double r) { return density * 4.0 / 3.0 * M_PI * r * r * r; }
+inline double sphere_mass(double density, double r) {
+  return density * 4.0 / 3.0 * M_PI * r * r * r;
+}
 
 }  // namespace clod::test

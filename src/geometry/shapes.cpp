@@ -1,0 +1,324 @@
+#include "geometry/shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace clod {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+[[noreturn]] void bad(const char* parameter, double value, const char* requirement) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, "%s = %.6g: %s", parameter, value, requirement);
+  throw std::invalid_argument(buffer);
+}
+
+void require_positive(const char* parameter, double value) {
+  if (!std::isfinite(value) || !(value > 0.0)) bad(parameter, value, "must be finite and > 0 (m)");
+}
+
+void require_segments(const char* parameter, int segments) {
+  if (segments < 8 || segments % 4 != 0)
+    bad(parameter, segments,
+        "must be a multiple of 4 and at least 8 (so that the polygon touches the full radius on "
+        "both axes)");
+}
+
+std::uint32_t add_vertex(TriangleMesh& mesh, const Vec3& p) {
+  mesh.vertices.push_back(p);
+  return static_cast<std::uint32_t>(mesh.vertices.size() - 1);
+}
+
+// Adds triangle (a, b, c), reversed if needed so that its normal points along `outward`.
+void add_triangle(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                  const Vec3& outward) {
+  const Vec3& pa = mesh.vertices[a];
+  if (dot(cross(mesh.vertices[b] - pa, mesh.vertices[c] - pa), outward) < 0.0) std::swap(b, c);
+  mesh.triangles.push_back({a, b, c});
+}
+
+// A planar quad p0 p1 p2 p3 (in order around it) as two triangles facing `outward`.
+void add_quad(TriangleMesh& mesh, const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3,
+              const Vec3& outward) {
+  const std::uint32_t i0 = add_vertex(mesh, p0), i1 = add_vertex(mesh, p1),
+                      i2 = add_vertex(mesh, p2), i3 = add_vertex(mesh, p3);
+  add_triangle(mesh, i0, i1, i2, outward);
+  add_triangle(mesh, i0, i2, i3, outward);
+}
+
+// The parallelogram origin + a·du + b·dv, a, b ∈ [0, 1], as nu × nv cells of two triangles.
+// Grid points are origin + du (i/nu) + dv (j/nv): faces that share an edge compute the same
+// coordinates there, so welding joins them.
+void add_grid(TriangleMesh& mesh, const Vec3& origin, const Vec3& du, const Vec3& dv, int nu,
+              int nv, const Vec3& outward) {
+  const auto first = static_cast<std::uint32_t>(mesh.vertices.size());
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i)
+      mesh.vertices.push_back(origin + du * (static_cast<double>(i) / nu) +
+                              dv * (static_cast<double>(j) / nv));
+  auto at = [&](int i, int j) { return first + static_cast<std::uint32_t>(j * (nu + 1) + i); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      add_triangle(mesh, at(i, j), at(i + 1, j), at(i + 1, j + 1), outward);
+      add_triangle(mesh, at(i, j), at(i + 1, j + 1), at(i, j + 1), outward);
+    }
+}
+
+// Joins coincident vertices (shared edges, collapsed apex rings) and drops collapsed
+// triangles. The tolerance, 1e-9 of the size, is far below any feature of the shapes here.
+TriangleMesh finish(TriangleMesh mesh) {
+  weld_vertices(mesh, 1e-9 * norm(bounding_box(mesh).size()));
+  return mesh;
+}
+
+// Point k of n on the ellipse with semi-axes (a, b) at angle 2πk/n; the quarter points are
+// exact, so bounding boxes are exactly ±a, ±b.
+Vec3 ellipse_point(int k, int n, double a, double b, double z) {
+  if ((4 * k) % n == 0) {
+    switch ((4 * k / n) % 4) {
+      case 0: return {a, 0.0, z};
+      case 1: return {0.0, b, z};
+      case 2: return {-a, 0.0, z};
+      default: return {0.0, -b, z};
+    }
+  }
+  const double angle = 2.0 * kPi * k / n;
+  return {a * std::cos(angle), b * std::sin(angle), z};
+}
+
+std::vector<Vec3> ellipse_ring(int n, double a, double b, double z) {
+  std::vector<Vec3> ring;
+  ring.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) ring.push_back(ellipse_point(k, n, a, b, z));
+  return ring;
+}
+
+enum class Cap { none, fan, centre };
+
+// A closed (or open-ended) loft through rings of equal size. Each ring runs counter-clockwise
+// seen from +z and the rings go from the top (highest z) down; side quads join consecutive
+// rings, the top cap faces +z, the bottom cap −z. A ring whose points coincide (an apex) or
+// pairwise coincide (an edge) collapses when the mesh is welded; the triangles that lose a
+// corner are dropped. Normals point out when the rings shrink towards the axis no faster than
+// the loft descends (all the shapes here); check_closed_and_oriented confirms it for each.
+TriangleMesh loft(const std::vector<std::vector<Vec3>>& rings, Cap top, Cap bottom) {
+  TriangleMesh mesh;
+  const std::size_t n = rings.front().size();
+  std::vector<std::uint32_t> first(rings.size());
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    first[r] = static_cast<std::uint32_t>(mesh.vertices.size());
+    mesh.vertices.insert(mesh.vertices.end(), rings[r].begin(), rings[r].end());
+  }
+  auto at = [&](std::size_t r, std::size_t k) {
+    return first[r] + static_cast<std::uint32_t>(k % n);
+  };
+  // Quad (a, b) on ring r over (d, c) on ring r+1: with a → b counter-clockwise seen from
+  // above and the lower ring below, (a, d, c) and (a, c, b) face outwards.
+  for (std::size_t r = 0; r + 1 < rings.size(); ++r)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t a = at(r, k), b = at(r, k + 1), c = at(r + 1, k + 1), d = at(r + 1, k);
+      mesh.triangles.push_back({a, d, c});
+      mesh.triangles.push_back({a, c, b});
+    }
+  auto cap = [&](std::size_t r, Cap kind, bool up) {
+    if (kind == Cap::none) return;
+    if (kind == Cap::fan) {
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        if (up) mesh.triangles.push_back({at(r, 0), at(r, k), at(r, k + 1)});
+        else mesh.triangles.push_back({at(r, 0), at(r, k + 1), at(r, k)});
+      }
+      return;
+    }
+    Vec3 centre;
+    for (std::size_t k = 0; k < n; ++k) centre += rings[r][k];
+    const std::uint32_t c = add_vertex(mesh, centre / static_cast<double>(n));
+    for (std::size_t k = 0; k < n; ++k) {
+      if (up) mesh.triangles.push_back({c, at(r, k), at(r, k + 1)});
+      else mesh.triangles.push_back({c, at(r, k + 1), at(r, k)});
+    }
+  };
+  cap(0, top, true);
+  cap(rings.size() - 1, bottom, false);
+  return finish(std::move(mesh));
+}
+
+// Linear interpolation that returns exactly a at t = 0 and b at t = 1.
+double lerp(double a, double b, double t) { return a * (1.0 - t) + b * t; }
+
+}  // namespace
+
+TriangleMesh make_plate(const PlateParams& p) {
+  require_positive("plate.length", p.length);
+  require_positive("plate.width", p.width);
+  require_positive("plate.thickness", p.thickness);
+  if (p.divisions_length < 1) bad("plate.divisions_length", p.divisions_length, "must be >= 1");
+  if (p.divisions_width < 1) bad("plate.divisions_width", p.divisions_width, "must be >= 1");
+  const double x0 = -0.5 * p.length, y0 = -0.5 * p.width, z0 = -p.thickness;
+  const Vec3 dx{p.length, 0, 0}, dy{0, p.width, 0}, dz{0, 0, p.thickness};
+  const int nx = p.divisions_length, ny = p.divisions_width;
+  TriangleMesh mesh;
+  add_grid(mesh, {x0, y0, 0.0}, dx, dy, nx, ny, {0, 0, 1});
+  add_grid(mesh, {x0, y0, z0}, dx, dy, nx, ny, {0, 0, -1});
+  add_grid(mesh, {x0, y0, z0}, dx, dz, nx, 1, {0, -1, 0});
+  add_grid(mesh, {x0, -y0, z0}, dx, dz, nx, 1, {0, 1, 0});
+  add_grid(mesh, {x0, y0, z0}, dy, dz, ny, 1, {-1, 0, 0});
+  add_grid(mesh, {-x0, y0, z0}, dy, dz, ny, 1, {1, 0, 0});
+  return finish(std::move(mesh));
+}
+
+TriangleMesh make_open_box(const OpenBoxParams& p) {
+  require_positive("open_box.length", p.length);
+  require_positive("open_box.width", p.width);
+  require_positive("open_box.height", p.height);
+  if (!std::isfinite(p.wall_thickness) || p.wall_thickness < 0.0)
+    bad("open_box.wall_thickness", p.wall_thickness, "must be finite and >= 0 (m)");
+  const double a = 0.5 * p.length, b = 0.5 * p.width, h = p.height, t = p.wall_thickness;
+  TriangleMesh mesh;
+  // Inner faces: floor and walls, facing into the cavity.
+  add_quad(mesh, {-a, -b, 0}, {a, -b, 0}, {a, b, 0}, {-a, b, 0}, {0, 0, 1});
+  add_quad(mesh, {a, -b, 0}, {a, b, 0}, {a, b, h}, {a, -b, h}, {-1, 0, 0});
+  add_quad(mesh, {-a, -b, 0}, {-a, b, 0}, {-a, b, h}, {-a, -b, h}, {1, 0, 0});
+  add_quad(mesh, {-a, b, 0}, {a, b, 0}, {a, b, h}, {-a, b, h}, {0, -1, 0});
+  add_quad(mesh, {-a, -b, 0}, {a, -b, 0}, {a, -b, h}, {-a, -b, h}, {0, 1, 0});
+  if (t > 0.0) {
+    const double oa = a + t, ob = b + t, oz = -t;
+    // Outer faces: bottom and sides, facing away from the bin.
+    add_quad(mesh, {-oa, -ob, oz}, {oa, -ob, oz}, {oa, ob, oz}, {-oa, ob, oz}, {0, 0, -1});
+    add_quad(mesh, {oa, -ob, oz}, {oa, ob, oz}, {oa, ob, h}, {oa, -ob, h}, {1, 0, 0});
+    add_quad(mesh, {-oa, -ob, oz}, {-oa, ob, oz}, {-oa, ob, h}, {-oa, -ob, h}, {-1, 0, 0});
+    add_quad(mesh, {-oa, ob, oz}, {oa, ob, oz}, {oa, ob, h}, {-oa, ob, h}, {0, 1, 0});
+    add_quad(mesh, {-oa, -ob, oz}, {oa, -ob, oz}, {oa, -ob, h}, {-oa, -ob, h}, {0, -1, 0});
+    // Rim at z = h: four trapezoids between the outer and inner rectangles, facing up.
+    const Vec3 up{0, 0, 1};
+    add_quad(mesh, {a, -b, h}, {oa, -ob, h}, {oa, ob, h}, {a, b, h}, up);
+    add_quad(mesh, {a, b, h}, {oa, ob, h}, {-oa, ob, h}, {-a, b, h}, up);
+    add_quad(mesh, {-a, b, h}, {-oa, ob, h}, {-oa, -ob, h}, {-a, -b, h}, up);
+    add_quad(mesh, {-a, -b, h}, {-oa, -ob, h}, {oa, -ob, h}, {a, -b, h}, up);
+  }
+  return finish(std::move(mesh));
+}
+
+TriangleMesh make_cylinder(const CylinderParams& p) {
+  require_positive("cylinder.radius", p.radius);
+  require_positive("cylinder.height", p.height);
+  require_segments("cylinder.segments", p.segments);
+  return loft({ellipse_ring(p.segments, p.radius, p.radius, p.height),
+               ellipse_ring(p.segments, p.radius, p.radius, 0.0)},
+              Cap::centre, Cap::centre);
+}
+
+TriangleMesh make_funnel(const FunnelParams& p) {
+  require_positive("funnel.top_diameter", p.top_diameter);
+  require_positive("funnel.bottom_diameter", p.bottom_diameter);
+  require_positive("funnel.height", p.height);
+  require_segments("funnel.segments", p.segments);
+  if (p.rings < 1) bad("funnel.rings", p.rings, "must be >= 1");
+  std::vector<std::vector<Vec3>> rings;
+  for (int j = 0; j <= p.rings; ++j) {
+    const double f = static_cast<double>(j) / p.rings;  // 0 at the mouth, 1 at the outlet
+    const double r = 0.5 * lerp(p.top_diameter, p.bottom_diameter, f);
+    rings.push_back(ellipse_ring(p.segments, r, r, lerp(p.height, 0.0, f)));
+  }
+  TriangleMesh mesh = loft(rings, Cap::none, Cap::none);
+  flip_orientation(mesh);  // the loft faces away from the axis; the soil is inside
+  return mesh;
+}
+
+TriangleMesh make_square_punch(const SquarePunchParams& p) {
+  const PunchDimensions& d = p.size;
+  require_positive("square_punch.length", d.length);
+  require_positive("square_punch.width", d.width);
+  require_positive("square_punch.thickness", d.thickness);
+  if (!(p.tip_length > 0.0) || !(p.tip_length <= d.length))
+    bad("square_punch.tip_length", p.tip_length, "must be in (0, length]");
+  const double a = 0.5 * d.width, b = 0.5 * d.thickness;
+  auto rectangle = [&](double z) {
+    return std::vector<Vec3>{{-a, -b, z}, {a, -b, z}, {a, b, z}, {-a, b, z}};
+  };
+  std::vector<std::vector<Vec3>> rings{rectangle(0.0)};
+  if (p.tip_length < d.length) rings.push_back(rectangle(-(d.length - p.tip_length)));
+  rings.push_back(std::vector<Vec3>(4, Vec3{0.0, 0.0, -d.length}));
+  return loft(rings, Cap::fan, Cap::none);
+}
+
+TriangleMesh make_cone_punch(const ConePunchParams& p) {
+  const PunchDimensions& d = p.size;
+  require_positive("cone_punch.length", d.length);
+  require_positive("cone_punch.width", d.width);
+  require_positive("cone_punch.thickness", d.thickness);
+  require_segments("cone_punch.segments", p.segments);
+  if (!(p.tip_length > 0.0) || !(p.tip_length <= d.length))
+    bad("cone_punch.tip_length", p.tip_length, "must be in (0, length]");
+  const double a = 0.5 * d.width, b = 0.5 * d.thickness;
+  std::vector<std::vector<Vec3>> rings{ellipse_ring(p.segments, a, b, 0.0)};
+  if (p.tip_length < d.length)
+    rings.push_back(ellipse_ring(p.segments, a, b, -(d.length - p.tip_length)));
+  rings.push_back(std::vector<Vec3>(static_cast<std::size_t>(p.segments),
+                                    Vec3{0.0, 0.0, -d.length}));
+  return loft(rings, Cap::centre, Cap::none);
+}
+
+double BionicCurve::minimum_x() const {
+  // f′(x) = 3p1 x² + 2p2 x + p3 = 0; the minimum is the root where f″ = 6p1 x + 2p2 > 0,
+  // x = (−p2 + √(p2² − 3p1p3)) / (3p1) for p1 > 0 (written to avoid cancellation).
+  const double disc = p2 * p2 - 3.0 * p1 * p3;
+  if (p1 > 0.0 && disc > 0.0) {
+    const double root = std::sqrt(disc);
+    const double x = p2 > 0.0 ? -p3 / (p2 + root) : (-p2 + root) / (3.0 * p1);
+    if (x > 0.0) return x;
+  } else if (p1 == 0.0 && p2 > 0.0 && p3 < 0.0) {
+    return -p3 / (2.0 * p2);
+  }
+  throw std::invalid_argument(
+      "bionic_punch.curve: f(x) = p1 x^3 + p2 x^2 + p3 x + p4 has no minimum at x > 0, so it "
+      "cannot be mapped onto the punch (the study's Eq. 8 has one at x = 182.3)");
+}
+
+double bionic_punch_width(const BionicPunchParams& p, double s) {
+  const double x_min = p.curve.minimum_x();
+  const double f0 = p.curve(0.0), f_min = p.curve(x_min);
+  const double u = x_min * (s / p.size.length);
+  // At s = length, u == x_min exactly, so the tip width is exactly 0.
+  return p.size.width * (p.curve(u) - f_min) / (f0 - f_min);
+}
+
+TriangleMesh make_bionic_punch(const BionicPunchParams& p) {
+  const PunchDimensions& d = p.size;
+  require_positive("bionic_punch.length", d.length);
+  require_positive("bionic_punch.width", d.width);
+  require_positive("bionic_punch.thickness", d.thickness);
+  if (!(p.tip_thickness >= 0.0) || !(p.tip_thickness <= d.thickness))
+    bad("bionic_punch.tip_thickness", p.tip_thickness, "must be in [0, thickness]");
+  if (p.stations < 2) bad("bionic_punch.stations", p.stations, "must be >= 2");
+  const double x_min = p.curve.minimum_x();
+  if (!(p.curve(0.0) > p.curve(x_min)))
+    throw std::invalid_argument("bionic_punch.curve: f(0) must exceed f(x_min)");
+  const double back = 0.5 * d.width;
+  std::vector<std::vector<Vec3>> rings;
+  for (int i = 0; i <= p.stations; ++i) {
+    const double f = static_cast<double>(i) / p.stations;  // 0 at the root, 1 at the tip
+    const double s = d.length * f;
+    const double z = -s;
+    // Clamp: round-off must not push the contour past the back face near the tip.
+    const double w = std::max(0.0, bionic_punch_width(p, s));
+    const double x = i == 0 ? -back : back - w;  // the root spans the width exactly
+    const double y = 0.5 * lerp(d.thickness, p.tip_thickness, f);
+    rings.push_back({{x, -y, z}, {back, -y, z}, {back, y, z}, {x, y, z}});
+  }
+  return loft(rings, Cap::fan, Cap::fan);
+}
+
+Placement punch_on_wheel(double wheel_radius, double inclination) {
+  require_positive("wheel_radius", wheel_radius);
+  if (!(inclination > 0.0) || !(inclination < kPi))
+    bad("inclination", inclination, "must be in (0, pi) rad, i.e. between 0 and 180 degrees");
+  return {from_axis_angle({0.0, 1.0, 0.0}, 0.5 * kPi - inclination), {0.0, 0.0, -wheel_radius}};
+}
+
+}  // namespace clod
