@@ -3,6 +3,7 @@ add_library(clod_engine STATIC
   particles/particles.cpp
   particles/size_distribution.cpp
   particles/box_fill.cpp
+  particles/factory.cpp
   contact/material_table.cpp
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp

@@ -23,7 +23,12 @@ CLOD_HD Vec3 epsd_rolling_torque(Vec3& spring_torque, const Vec3& omega_roll, do
     return spring_torque;
   }
   const double damping = damping_ratio * 2.0 * std::sqrt(inertia * stiffness);
-  return spring_torque - damping * omega_roll;
+  // The dashpot never takes the total beyond the plastic limit (it would at the first step of
+  // a fast-rolling contact, when the spring is still zero).
+  Vec3 torque = spring_torque - damping * omega_roll;
+  const double total = norm(torque);
+  if (total > limit) torque *= limit / total;
+  return torque;
 }
 
 }  // namespace clod

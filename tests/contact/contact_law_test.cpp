@@ -54,6 +54,25 @@ TEST(ContactLaw, TangentialHistoryIsRotatedIntoTheNewPlaneKeepingItsLength) {
   EXPECT_NEAR(norm(r), norm(xi), 1e-20);
 }
 
+TEST(ContactLaw, StuckSpringFollowsARotatingNormal) {
+  // A stuck contact whose normal turns by 20 degrees: the history is rotated into the new
+  // tangent plane, so the tangential force stays tangential and keeps its magnitude.
+  const PairParams p = glass_pair(0.9, 0.0, RollingModel::kNone, 1.0);
+  ContactHistory h;
+  ContactInput c = resting(1e-6);
+  c.v_rel = {1e-3, 0, 0};
+  for (int k = 0; k < 10; ++k) evaluate_contact(p, c, h, 1e-7);
+  const double angle = 20.0 * M_PI / 180.0;
+  c.normal = {std::sin(angle), 0, std::cos(angle)};
+  c.v_rel = {};
+  const ContactOutput out = evaluate_contact(p, c, h, 1e-7);
+  const Vec3 tangential = out.force - dot(out.force, c.normal) * c.normal;
+  const double s_t = 8.0 * p.g_star * std::sqrt(2.5e-3 * 1e-6);
+  EXPECT_NEAR(norm(tangential) / (s_t * 10 * 1e-3 * 1e-7), 1.0, 1e-9);
+  EXPECT_NEAR(dot(h.tangential, c.normal), 0.0, 1e-20);
+  EXPECT_LT(tangential.x, 0.0);
+}
+
 TEST(ContactLaw, CoulombLimitTruncatesTheSpring) {
   const PairParams p = glass_pair(0.3, 0.0, RollingModel::kNone);
   ContactHistory h;

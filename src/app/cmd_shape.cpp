@@ -1,0 +1,294 @@
+// clod shape KIND [parameters] --out FILE.stl: a generated mesh as an STL file.
+#include "app/cmd_shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/shapes.hpp"
+#include "geometry/stl.hpp"
+#include "geometry/triangle_mesh.hpp"
+
+namespace clod {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+struct ShapeOptions {
+  std::string kind;
+  std::string out;
+  bool ascii = false;
+  bool overwrite = false;
+  double scale = 1.0;
+  double length = 0, width = 0, thickness = 0, height = 0, radius = 0;
+  double top_diameter = 0, bottom_diameter = 0, wall_thickness = 0;
+  double tip_length = 0, tip_thickness = 0, inclination_deg = 0, wheel_radius = 0;
+  int segments = 0, rings = 0, stations = 0;
+  std::vector<int> divisions;
+  std::map<std::string, CLI::Option*> given;  // parameter options, by name without "--"
+};
+
+// Which parameters each kind takes (the rest are refused, so a typo'd kind/parameter pair
+// cannot silently fall back to a default).
+const std::map<std::string, std::vector<std::string>>& kind_parameters() {
+  static const std::map<std::string, std::vector<std::string>> table{
+      {"plate", {"length", "width", "thickness", "divisions"}},
+      {"box", {"length", "width", "height", "wall-thickness"}},
+      {"cylinder", {"radius", "height", "segments"}},
+      {"funnel", {"top-diameter", "bottom-diameter", "height", "segments", "rings"}},
+      {"punch-square", {"length", "width", "thickness", "tip-length", "inclination-deg",
+                        "wheel-radius"}},
+      {"punch-cone", {"length", "width", "thickness", "tip-length", "segments",
+                      "inclination-deg", "wheel-radius"}},
+      {"punch-bionic", {"length", "width", "thickness", "tip-thickness", "stations",
+                        "inclination-deg", "wheel-radius"}},
+  };
+  return table;
+}
+
+std::string defaults_text() {
+  const PlateParams plate;
+  const OpenBoxParams box;
+  const CylinderParams cyl;
+  const FunnelParams funnel;
+  const SquarePunchParams square;
+  const ConePunchParams cone;
+  const BionicPunchParams bionic;
+  char buffer[2048];
+  std::snprintf(
+      buffer, sizeof buffer,
+      "Kinds and their defaults (SI metres; see docs/shapes.md):\n"
+      "  plate         --length %g --width %g --thickness %g --divisions %d %d (top face z = 0)\n"
+      "  box           --length %g --width %g --height %g --wall-thickness %g (soil bin, inner "
+      "size; 0 = open 5-face surface)\n"
+      "  cylinder      --radius %g --height %g --segments %d\n"
+      "  funnel        --top-diameter %g --bottom-diameter %g --height %g --segments %d --rings %d "
+      "(open surface)\n"
+      "  punch-square  --length %g --width %g --thickness %g --tip-length %g\n"
+      "  punch-cone    --length %g --width %g --thickness %g --tip-length %g --segments %d\n"
+      "  punch-bionic  --length %g --width %g --thickness %g --tip-thickness %g --stations %d\n"
+      "Punches: root at z = 0, tip at z = -length. --wheel-radius R mounts the punch at the "
+      "bottom of a wheel (axle = y axis) with its axis at --inclination-deg (default %g) to the "
+      "wheel's tangent.",
+      plate.length, plate.width, plate.thickness, plate.divisions_length, plate.divisions_width,
+      box.length, box.width, box.height, box.wall_thickness, cyl.radius, cyl.height, cyl.segments,
+      funnel.top_diameter, funnel.bottom_diameter, funnel.height, funnel.segments, funnel.rings,
+      square.size.length, square.size.width, square.size.thickness, square.tip_length,
+      cone.size.length, cone.size.width, cone.size.thickness, cone.tip_length, cone.segments,
+      bionic.size.length, bionic.size.width, bionic.size.thickness, bionic.tip_thickness,
+      bionic.stations, kPunchInclination / kDegree);
+  return buffer;
+}
+
+bool given(const ShapeOptions& o, const std::string& name) {
+  const auto it = o.given.find(name);
+  return it != o.given.end() && it->second->count() > 0;
+}
+
+template <class T>
+void take(const ShapeOptions& o, const std::string& name, T value, T& target) {
+  if (given(o, name)) target = value;
+}
+
+void take_dimensions(const ShapeOptions& o, PunchDimensions& d) {
+  take(o, "length", o.length, d.length);
+  take(o, "width", o.width, d.width);
+  take(o, "thickness", o.thickness, d.thickness);
+}
+
+struct Generated {
+  TriangleMesh mesh;
+  bool open_surface = false;
+  const char* description = "";
+};
+
+Generated generate(const ShapeOptions& o) {
+  Generated g;
+  if (o.kind == "plate") {
+    PlateParams p;
+    take(o, "length", o.length, p.length);
+    take(o, "width", o.width, p.width);
+    take(o, "thickness", o.thickness, p.thickness);
+    if (given(o, "divisions")) {
+      p.divisions_length = o.divisions.front();
+      p.divisions_width = o.divisions.back();
+    }
+    g.mesh = make_plate(p);
+  } else if (o.kind == "box") {
+    OpenBoxParams p;
+    take(o, "length", o.length, p.length);
+    take(o, "width", o.width, p.width);
+    take(o, "height", o.height, p.height);
+    take(o, "wall-thickness", o.wall_thickness, p.wall_thickness);
+    g.mesh = make_open_box(p);
+    g.open_surface = p.wall_thickness == 0.0;
+    g.description = g.open_surface ? "open surface: floor and four walls, normals into the bin"
+                                   : "closed thin-walled shell";
+  } else if (o.kind == "cylinder") {
+    CylinderParams p;
+    take(o, "radius", o.radius, p.radius);
+    take(o, "height", o.height, p.height);
+    take(o, "segments", o.segments, p.segments);
+    g.mesh = make_cylinder(p);
+  } else if (o.kind == "funnel") {
+    FunnelParams p;
+    take(o, "top-diameter", o.top_diameter, p.top_diameter);
+    take(o, "bottom-diameter", o.bottom_diameter, p.bottom_diameter);
+    take(o, "height", o.height, p.height);
+    take(o, "segments", o.segments, p.segments);
+    take(o, "rings", o.rings, p.rings);
+    g.mesh = make_funnel(p);
+    g.open_surface = true;
+    g.description = "open surface: both ends open, normals towards the axis";
+  } else if (o.kind == "punch-square") {
+    SquarePunchParams p;
+    take_dimensions(o, p.size);
+    take(o, "tip-length", o.tip_length, p.tip_length);
+    g.mesh = make_square_punch(p);
+  } else if (o.kind == "punch-cone") {
+    ConePunchParams p;
+    take_dimensions(o, p.size);
+    p.tip_length = p.size.length;  // a cone over the whole (possibly changed) length
+    take(o, "tip-length", o.tip_length, p.tip_length);
+    take(o, "segments", o.segments, p.segments);
+    g.mesh = make_cone_punch(p);
+  } else {
+    BionicPunchParams p;
+    take_dimensions(o, p.size);
+    p.tip_thickness = p.size.thickness;
+    take(o, "tip-thickness", o.tip_thickness, p.tip_thickness);
+    take(o, "stations", o.stations, p.stations);
+    g.mesh = make_bionic_punch(p);
+  }
+  if (given(o, "wheel-radius")) {
+    const double inclination =
+        given(o, "inclination-deg") ? o.inclination_deg * kDegree : kPunchInclination;
+    const Placement place = punch_on_wheel(o.wheel_radius, inclination);
+    transform(g.mesh, place.rotation, place.translation);
+  }
+  return g;
+}
+
+int run_shape(const ShapeOptions& o) {
+  const std::vector<std::string>& allowed = kind_parameters().at(o.kind);
+  for (const auto& [name, option] : o.given) {
+    if (option->count() == 0) continue;
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "--" : ", --") + a;
+      throw std::invalid_argument("--" + name + " does not apply to " + o.kind + " (it takes " +
+                                  list + ")");
+    }
+  }
+  if (given(o, "inclination-deg") && !given(o, "wheel-radius"))
+    throw std::invalid_argument(
+        "--inclination-deg only takes effect with --wheel-radius: the punch is written in its "
+        "own frame (axis along -z) unless it is mounted on a wheel");
+  if (given(o, "divisions") && (o.divisions.empty() || o.divisions.size() > 2))
+    throw std::invalid_argument("--divisions takes one number (both axes) or two (length, width)");
+  if (!std::isfinite(o.scale) || !(o.scale > 0.0))
+    throw std::invalid_argument("--scale must be finite and > 0 (1000 writes millimetres)");
+  std::error_code ec;
+  if (std::filesystem::exists(o.out, ec) && !o.overwrite)
+    throw std::invalid_argument(o.out + " already exists; pass --overwrite to replace it");
+
+  const Generated g = generate(o);
+  const MeshCheck check =
+      g.open_surface ? check_oriented_surface(g.mesh) : check_closed_and_oriented(g.mesh);
+  if (!check.ok)
+    throw std::runtime_error("the generated " + o.kind + " mesh is invalid (" + check.message +
+                             "); please report this with the parameters used");
+
+  StlWriteOptions write;
+  write.format = o.ascii ? StlFormat::ascii : StlFormat::binary;
+  write.scale = o.scale;
+  write.solid_name = o.kind;
+  write_stl(g.mesh, o.out, write);
+
+  const Aabb box = bounding_box(g.mesh);
+  const Vec3 size = box.size();
+  std::printf("%s: %zu triangles, %zu vertices, %s\n", o.kind.c_str(), g.mesh.triangles.size(),
+              g.mesh.vertices.size(),
+              g.open_surface ? g.description
+                             : (*g.description ? g.description
+                                               : "closed and consistently oriented"));
+  std::printf("  bounding box: x [%.6g, %.6g], y [%.6g, %.6g], z [%.6g, %.6g] m\n", box.min.x,
+              box.max.x, box.min.y, box.max.y, box.min.z, box.max.z);
+  std::printf("  size: %.6g x %.6g x %.6g m\n", size.x, size.y, size.z);
+  if (g.open_surface)
+    std::printf("  volume: none (open surface); area %.6g m^2\n", surface_area(g.mesh));
+  else
+    std::printf("  volume: %.6g m^3; area %.6g m^2\n", check.volume, surface_area(g.mesh));
+  std::printf("  wrote %s (%s STL%s)\n", o.out.c_str(), o.ascii ? "ASCII" : "binary",
+              o.scale == 1.0 ? ", metres"
+                             : (", coordinates x " + std::to_string(o.scale)).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void register_shape_command(CLI::App& app) {
+  auto o = std::make_shared<ShapeOptions>();
+  CLI::App* cmd = app.add_subcommand("shape", "Write a generated mesh (plate, soil bin, funnel, "
+                                              "punches...) as an STL file");
+  std::vector<std::string> kinds;
+  for (const auto& entry : kind_parameters()) kinds.push_back(entry.first);
+  cmd->add_option("kind", o->kind,
+                  "plate | box | cylinder | funnel | punch-square | punch-cone | punch-bionic")
+      ->required()
+      ->check(CLI::IsMember(kinds));
+  cmd->add_option("--out,-o", o->out, "Output STL file")->required();
+  cmd->add_flag("--ascii", o->ascii, "Write ASCII STL (exact doubles) instead of binary (float32)");
+  cmd->add_option("--scale", o->scale, "Multiply coordinates in the file (1000 writes mm)");
+  cmd->add_flag("--overwrite", o->overwrite, "Replace an existing output file");
+  auto number = [&](const char* name, double& target, const char* help) {
+    o->given[name] = cmd->add_option(std::string("--") + name, target, help);
+  };
+  auto integer = [&](const char* name, int& target, const char* help) {
+    o->given[name] = cmd->add_option(std::string("--") + name, target, help);
+  };
+  number("length", o->length, "Length (m): plate/box along x, punch root to tip");
+  number("width", o->width, "Width (m): along y for plate/box, along x for punches");
+  number("thickness", o->thickness, "Thickness (m): plate along z, punch along y");
+  number("height", o->height, "Height (m): box inner height, cylinder, funnel");
+  number("radius", o->radius, "Cylinder radius (m)");
+  number("top-diameter", o->top_diameter, "Funnel mouth diameter (m)");
+  number("bottom-diameter", o->bottom_diameter, "Funnel outlet diameter (m)");
+  number("wall-thickness", o->wall_thickness, "Box wall thickness (m); 0 = open surface");
+  number("tip-length", o->tip_length, "Square/cone punch: length of the tapered tip (m)");
+  number("tip-thickness", o->tip_thickness, "Bionic punch: thickness at the tip (m)");
+  number("inclination-deg", o->inclination_deg,
+         "Punch axis to wheel tangent (degrees), with --wheel-radius");
+  number("wheel-radius", o->wheel_radius, "Mount the punch at the bottom of a wheel of radius (m)");
+  integer("segments", o->segments, "Polygon sides around the axis (multiple of 4)");
+  integer("rings", o->rings, "Funnel bands along the height");
+  integer("stations", o->stations, "Bionic punch cross-sections along the length");
+  o->given["divisions"] =
+      cmd->add_option("--divisions", o->divisions, "Plate cells: N (both) or NX NY")->expected(1, 2);
+  cmd->footer(defaults_text());
+  cmd->callback([o] {
+    int code = 0;
+    try {
+      code = run_shape(*o);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      code = 2;
+    } catch (const StlError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      code = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      code = 3;
+    }
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace clod
