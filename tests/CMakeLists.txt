@@ -26,6 +26,9 @@ clod_test(validation_tests
   validation/energy_conservation_test.cpp
   validation/two_particle_symmetry_test.cpp
 )
+clod_test(particles_tests
+  particles/factory_test.cpp
+)
 clod_test(neighbor_tests
   neighbor/neighbor_list_test.cpp
 )

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/progress.hpp"
@@ -138,6 +139,11 @@ int run_scene(const RunOptions& o) {
   double next_frame = next_after(sim.time(), interval);
   double next_checkpoint = next_after(sim.time(), scene.output.checkpoint_interval);
   const std::int64_t first_step = sim.step_index();
+  const std::optional<StopSpec>& stop = scene.simulation.stop;
+  const double stop_interval =
+      stop ? (stop->check_interval > 0.0 ? stop->check_interval : 0.01 * built.end_time) : 0.0;
+  double next_stop_check = stop ? next_after(sim.time(), stop_interval) : INFINITY;
+  std::string stop_reason = "end_time";
   Progress progress(built.end_time, o.quiet);
   try {
     while (sim.step_index() < total_steps) {
@@ -154,6 +160,18 @@ int run_scene(const RunOptions& o) {
         next_checkpoint = next_after(sim.time(), scene.output.checkpoint_interval);
       }
       progress.update(sim.time(), sim.step_index(), sim.particles().size());
+      if (sim.time() >= next_stop_check - half_dt) {
+        next_stop_check = next_after(sim.time(), stop_interval);
+        const double energy = sim.kinetic_energy();
+        const double limit =
+            stop->kinetic_energy > 0.0
+                ? stop->kinetic_energy
+                : stop->kinetic_energy_per_particle * static_cast<double>(sim.particles().size());
+        if (sim.time() >= stop->after - half_dt && sim.factories_finished() && energy < limit) {
+          stop_reason = "settled";
+          break;
+        }
+      }
     }
   } catch (const std::exception& e) {
     progress.finish();
@@ -169,10 +187,12 @@ int run_scene(const RunOptions& o) {
   const auto wall_end = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(wall_end - wall_start).count();
   const double timed = std::chrono::duration<double>(wall_end - timed_start).count();
-  const long long timed_steps = std::max<long long>(0, total_steps - first_step - o.warmup_steps);
+  const long long timed_steps =
+      std::max<long long>(0, sim.step_index() - first_step - o.warmup_steps);
   const double n = static_cast<double>(sim.particles().size());
 
   record["status"] = "finished";
+  record["stop_reason"] = stop_reason;
   record["finished"] = utc_now();
   record["final"] = state_json(sim);
   record["frames"] = writer.frames();
@@ -186,15 +206,17 @@ int run_scene(const RunOptions& o) {
   writer.write_run_json(record);
 
   std::printf("clod run: %s\n", scene.file.c_str());
+  const long long steps_run = sim.step_index() - first_step;
   std::printf(
       "  %zu particles, %zu walls, %lld steps of %.4g s (%.1f %% of Rayleigh time %.4g s) "
-      "to t = %.4g s\n",
-      sim.particles().size(), sim.walls().size(), total_steps, built.time_step,
-      100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time, sim.time());
+      "to t = %.4g s%s\n",
+      sim.particles().size(), sim.walls().size(), steps_run, built.time_step,
+      100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time, sim.time(),
+      stop_reason == "settled" ? " (settled: kinetic energy below the stop threshold)" : "");
   std::printf(
       "  %.2f s wall on %d threads: %.3g particle-steps/s; %.2f contacts per particle; "
       "kinetic energy %.4g J; %zu lost\n",
-      wall, omp_get_max_threads(), n * static_cast<double>(total_steps) / std::max(wall, 1e-9),
+      wall, omp_get_max_threads(), n * static_cast<double>(steps_run) / std::max(wall, 1e-9),
       2.0 * static_cast<double>(sim.active_pair_contacts()) / std::max(n, 1.0),
       sim.kinetic_energy(), sim.lost_particles());
   std::printf("  output: %s/ (%zu frames: %s%srun.json, checkpoint/final.ckpt)\n", o.out.c_str(),

@@ -147,6 +147,14 @@ BuiltScene build_scene(const SceneSpec& scene) {
   // Every pair of materials that can meet needs interaction parameters.
   std::set<int> particle_materials, wall_materials;
   for (const ParticleSpec& p : particles) particle_materials.insert(p.material);
+  std::vector<FactorySpec> factories;
+  for (const FactorySceneSpec& f : scene.factories) {
+    FactorySpec spec = f.spec;
+    spec.material = index.find(f.material, f.where + ".material");
+    spec.density = table.material(spec.material).density;
+    particle_materials.insert(spec.material);
+    factories.push_back(spec);
+  }
   for (const PlaneWall& w : walls) wall_materials.insert(w.material);
   auto require = [&](int a, int b) {
     if (table.has_interaction(a, b)) return;
@@ -168,6 +176,12 @@ BuiltScene build_scene(const SceneSpec& scene) {
     const Material& m = table.material(p.material);
     built.rayleigh_time = std::min(built.rayleigh_time,
                                    rayleigh_time(p.radius, m.density, m.shear_modulus, m.poisson));
+  }
+  for (const FactorySpec& f : factories) {
+    const Material& m = table.material(f.material);
+    built.rayleigh_time =
+        std::min(built.rayleigh_time,
+                 rayleigh_time(f.size.min_radius(), m.density, m.shear_modulus, m.poisson));
   }
   const SimulationSpec& sim = scene.simulation;
   if (sim.time_step) {
@@ -212,6 +226,7 @@ BuiltScene build_scene(const SceneSpec& scene) {
     }
     built.simulation->add_particle(p);
   }
+  for (const FactorySpec& f : factories) built.simulation->add_factory(f);
   return built;
 }
 

@@ -79,7 +79,7 @@ CohesionModel parse_cohesion(const YamlReader& r) {
 
 SimulationSpec parse_simulation(const YamlReader& r) {
   r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
-                "seed", "skin", "sort_every"});
+                "seed", "skin", "sort_every", "stop"});
   SimulationSpec s;
   if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
   s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
@@ -92,6 +92,19 @@ SimulationSpec parse_simulation(const YamlReader& r) {
   s.skin = r.non_negative("skin", 0.0);
   s.sort_every = static_cast<int>(r.integer("sort_every", 20));
   if (s.sort_every < 1) r.fail("sort_every", "must be at least 1");
+  if (r.has("stop")) {
+    const YamlReader stop = r.child("stop");
+    stop.allow_only({"kinetic_energy", "kinetic_energy_per_particle", "after", "check_interval"});
+    StopSpec spec;
+    spec.kinetic_energy = stop.non_negative("kinetic_energy", 0.0);
+    spec.kinetic_energy_per_particle = stop.non_negative("kinetic_energy_per_particle", 0.0);
+    if (spec.kinetic_energy <= 0.0 && spec.kinetic_energy_per_particle <= 0.0) {
+      stop.fail("give kinetic_energy (J, total) or kinetic_energy_per_particle (J)");
+    }
+    spec.after = stop.non_negative("after", 0.0);
+    spec.check_interval = stop.non_negative("check_interval", 0.0);
+    s.stop = spec;
+  }
   return s;
 }
 
@@ -200,6 +213,71 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
   return p;
 }
 
+FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint64_t scene_seed) {
+  r.allow_only({"name", "region", "material", "radius", "count", "mass", "rate", "start_time",
+                "velocity", "tag", "seed"});
+  FactorySceneSpec f;
+  f.where = where(r);
+  FactorySpec& s = f.spec;
+  s.name = r.text("name", "factory" + std::to_string(index));
+  const YamlReader region = r.child("region");
+  region.expect_map();
+  if (region.has("box")) {
+    region.allow_only({"box"});
+    const YamlReader box = region.child("box");
+    box.allow_only({"min", "max"});
+    s.region = FactorySpec::Region::kBox;
+    s.min = box.vec3("min");
+    s.max = box.vec3("max");
+  } else if (region.has("rectangle")) {
+    region.allow_only({"rectangle"});
+    const YamlReader rect = region.child("rectangle");
+    rect.allow_only({"min", "max", "z"});
+    s.region = FactorySpec::Region::kRectangle;
+    const Vec3 lo = rect.vec3("min", {}), hi = rect.vec3("max", {});
+    const double z = rect.number("z");
+    s.min = {lo.x, lo.y, z};
+    s.max = {hi.x, hi.y, z};
+  } else if (region.has("disc")) {
+    region.allow_only({"disc"});
+    const YamlReader disc = region.child("disc");
+    disc.allow_only({"centre", "radius"});
+    s.region = FactorySpec::Region::kDisc;
+    s.centre = disc.vec3("centre");
+    s.disc_radius = disc.positive("radius");
+  } else {
+    region.fail(
+        "give one of box: {min, max}, rectangle: {min: [x, y, 0], max: [x, y, 0], z}, disc: "
+        "{centre, radius}");
+  }
+  f.material = r.text("material");
+  s.size = parse_size(r);
+  const double r_max = s.size.max_radius();
+  if (s.region == FactorySpec::Region::kDisc && s.disc_radius < 1.5 * r_max) {
+    region.fail(
+        "the disc is too small for the particles (radius below 1.5 largest particle radii)");
+  }
+  if (s.region != FactorySpec::Region::kDisc) {
+    for (int a = 0; a < (s.region == FactorySpec::Region::kBox ? 3 : 2); ++a) {
+      if (s.max[a] - s.min[a] < 2.0 * r_max) {
+        region.fail("the region is thinner than one particle diameter along " +
+                    std::string(1, "xyz"[a]));
+      }
+    }
+  }
+  const long long count = r.integer("count", 0);
+  s.mass = r.non_negative("mass", 0.0);
+  if ((count > 0) == (s.mass > 0.0)) r.fail("give either count (particles) or mass (kg)");
+  s.count = static_cast<std::size_t>(std::max(0LL, count));
+  s.rate = r.non_negative("rate", 0.0);
+  s.start_time = r.non_negative("start_time", 0.0);
+  s.velocity = r.vec3("velocity", {});
+  s.tag = static_cast<int>(r.integer("tag", 0));
+  s.seed = static_cast<std::uint64_t>(
+      r.integer("seed", static_cast<long long>(scene_seed * 7919ULL + index)));
+  return f;
+}
+
 WallSpec parse_wall(const YamlReader& r) {
   WallSpec w;
   w.where = where(r);
@@ -249,8 +327,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   const std::string scene_dir = std::filesystem::path(file).parent_path().string();
 
   const YamlReader top(root, "", file);
-  top.allow_only(
-      {"simulation", "domain", "materials", "interactions", "walls", "particles", "output"});
+  top.allow_only({"simulation", "domain", "materials", "interactions", "walls", "particles",
+                  "factories", "output"});
   scene.simulation = parse_simulation(top.child("simulation"));
   if (top.has("domain")) scene.domain = parse_domain(top.child("domain"));
 
@@ -299,12 +377,24 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     for (std::size_t k = 0; k < walls.size(); ++k) scene.walls.push_back(parse_wall(walls.at(k)));
   }
 
-  const YamlReader particles = top.child("particles");
-  particles.expect_sequence();
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    const YamlReader r = particles.at(k);
-    r.expect_map();
-    scene.particles.push_back(parse_particle_source(r, scene_dir));
+  if (top.has("particles")) {
+    const YamlReader particles = top.child("particles");
+    particles.expect_sequence();
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+      const YamlReader r = particles.at(k);
+      r.expect_map();
+      scene.particles.push_back(parse_particle_source(r, scene_dir));
+    }
+  }
+  if (top.has("factories")) {
+    const YamlReader factories = top.child("factories");
+    factories.expect_sequence();
+    for (std::size_t k = 0; k < factories.size(); ++k) {
+      scene.factories.push_back(parse_factory(factories.at(k), k, scene.simulation.seed));
+    }
+  }
+  if (scene.particles.empty() && scene.factories.empty()) {
+    top.fail("particles", "the scene has no particles: give particles: or factories:");
   }
 
   if (top.has("output")) {

@@ -9,9 +9,19 @@
 #include "contact/material_table.hpp"
 #include "math/vec3.hpp"
 #include "neighbor/domain.hpp"
+#include "particles/factory.hpp"
 #include "particles/size_distribution.hpp"
 
 namespace clod {
+
+/// Ends a run before end_time once everything has settled: all factories done, t >= after,
+/// and the kinetic energy below the threshold (checked every check_interval).
+struct StopSpec {
+  double kinetic_energy = 0.0;               ///< J, total; 0 = use the per-particle value
+  double kinetic_energy_per_particle = 0.0;  ///< J
+  double after = 0.0;                        ///< s
+  double check_interval = 0.0;               ///< s; 0 = every 1 % of end_time
+};
 
 struct SimulationSpec {
   std::optional<double> time_step;     ///< s; empty = auto (rayleigh_fraction x T_R)
@@ -22,6 +32,7 @@ struct SimulationSpec {
   std::uint64_t seed = 1;              ///< random generators (particle boxes)
   double skin = 0.0;                   ///< m; 0 = 10 % of the smallest radius
   int sort_every = 20;                 ///< spatial sort every this many neighbour rebuilds
+  std::optional<StopSpec> stop;        ///< settle criterion; empty = run to end_time
 };
 
 struct InteractionSpec {
@@ -57,6 +68,12 @@ struct ParticleSourceSpec {
   std::optional<std::uint64_t> seed;
 };
 
+struct FactorySceneSpec {
+  FactorySpec spec;      ///< material index and density filled in by the builder
+  std::string material;  ///< material name
+  std::string where;     ///< "file:line: factories[k]"
+};
+
 struct OutputSpec {
   double interval = 0.0;             ///< s between frames; 0 = only the first and last state
   bool particles_csv = true;         ///< DIR/particles.csv
@@ -73,6 +90,7 @@ struct SceneSpec {
   std::vector<InteractionSpec> interactions;
   std::vector<WallSpec> walls;
   std::vector<ParticleSourceSpec> particles;
+  std::vector<FactorySceneSpec> factories;
   OutputSpec output;
 };
 

@@ -36,12 +36,12 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
 
 void Simulation::initialize() {
   if (initialized_) return;
-  double r_min = 0.0;
-  if (!particles_.empty()) {
-    r_min = *std::min_element(particles_.radius.begin(), particles_.radius.end());
-  }
-  skin_ = settings_.skin > 0.0 ? settings_.skin : 0.1 * r_min;
+  double r_min = INFINITY;
+  for (double r : particles_.radius) r_min = std::min(r_min, r);
+  for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
+  skin_ = settings_.skin > 0.0 ? settings_.skin : (std::isfinite(r_min) ? 0.1 * r_min : 1e-4);
   initialized_ = true;
+  if (!factories_.empty()) insert_due_particles();
   rebuild();
   compute_forces(0.0, false);  // initial forces; contact history is not advanced
 }
@@ -238,6 +238,7 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
 
 void Simulation::step() {
   if (!initialized_) initialize();
+  if (!factories_.empty()) insert_due_particles();
   const double dt = settings_.time_step;
   const std::size_t n = particles_.size();
   const Vec3 g = settings_.gravity;
@@ -264,9 +265,50 @@ void Simulation::step() {
 }
 
 SimulationState Simulation::save_state() const {
-  return {time_,         step_,         skin_,
-          lost_,         particles_,    reference_position_,
-          listed_count_, wall_history_, neighbors_.save()};
+  SimulationState state{time_,
+                        step_,
+                        skin_,
+                        lost_,
+                        particles_,
+                        reference_position_,
+                        listed_count_,
+                        wall_history_,
+                        neighbors_.save(),
+                        {}};
+  for (const ParticleFactory& f : factories_) state.factories.push_back(f.save());
+  return state;
+}
+
+bool Simulation::factories_finished() const {
+  for (const ParticleFactory& f : factories_) {
+    if (!f.finished()) return false;
+  }
+  return true;
+}
+
+void Simulation::insert_due_particles() {
+  // Factories stalled this long have a full or blocked region: a clear error beats a run that
+  // silently never gets its particles.
+  constexpr int kMaxStalledBatches = 50;
+  const FreeSpace clear_of_walls = [this](const Vec3& x, double r) {
+    for (const PlaneWall& w : walls_) {
+      if (w.distance(x) < r) return false;
+    }
+    return !domain_.outside(x);
+  };
+  for (ParticleFactory& factory : factories_) {
+    if (factory.finished()) continue;
+    const std::vector<ParticleSpec> due =
+        factory.due(time_, particles_.position, particles_.radius, clear_of_walls);
+    for (const ParticleSpec& spec : due) add_particle(spec);
+    if (factory.stalled_batches() > kMaxStalledBatches) {
+      throw std::runtime_error("factory '" + factory.spec().name + "' found no room for " +
+                               std::to_string(kMaxStalledBatches) +
+                               " batches in a row (region full, or inside a wall); it placed " +
+                               std::to_string(factory.inserted()) +
+                               " particles: enlarge its region or lower its rate");
+    }
+  }
 }
 
 void Simulation::restore_state(SimulationState state) {
@@ -291,6 +333,11 @@ void Simulation::restore_state(SimulationState state) {
   listed_count_ = state.listed_count;
   wall_history_ = std::move(state.wall_history);
   neighbors_.restore(std::move(state.neighbors));
+  if (state.factories.size() != factories_.size()) {
+    throw std::runtime_error("checkpoint: it has " + std::to_string(state.factories.size()) +
+                             " factories, this scene has " + std::to_string(factories_.size()));
+  }
+  for (std::size_t k = 0; k < factories_.size(); ++k) factories_[k].restore(state.factories[k]);
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);

@@ -13,6 +13,7 @@
 #include "geometry/plane_wall.hpp"
 #include "neighbor/domain.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "particles/factory.hpp"
 #include "particles/particles.hpp"
 #include "solver/phase_timers.hpp"
 
@@ -30,6 +31,7 @@ struct SimulationState {
   std::size_t listed_count = 0;
   std::vector<ContactHistory> wall_history;
   NeighborList::Saved neighbors;
+  std::vector<std::string> factories;  ///< ParticleFactory::save() of each factory
 };
 
 struct SimulationSettings {
@@ -46,6 +48,11 @@ class Simulation {
 
   /// Adds a particle; it joins the contact search at the next rebuild (at once before start).
   std::size_t add_particle(const ParticleSpec& spec);
+  /// Adds a factory; it inserts its particles at the start of the steps when they are due.
+  void add_factory(const FactorySpec& spec) { factories_.emplace_back(spec); }
+  const std::vector<ParticleFactory>& factories() const { return factories_; }
+  /// True when every factory has inserted all its particles.
+  bool factories_finished() const;
 
   /// Builds the neighbour list and the initial forces. Called by the first step if needed.
   void initialize();
@@ -81,6 +88,7 @@ class Simulation {
 
  private:
   void rebuild();
+  void insert_due_particles();
   void check_finite(double worst_displacement2) const;
   void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
@@ -90,6 +98,7 @@ class Simulation {
   MaterialTable materials_;
   Domain domain_;
   std::vector<PlaneWall> walls_;
+  std::vector<ParticleFactory> factories_;
   SimulationSettings settings_;
   NeighborList neighbors_;
   PhaseTimers timers_;
