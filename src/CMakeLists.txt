@@ -1,3 +1,6 @@
+# Geometry: triangle meshes, STL, generated shapes (knows nothing of particles).
+add_subdirectory(geometry)
+
 # Engine: plain physics on plain data. No YAML, no files.
 add_library(clod_engine STATIC
   particles/particles.cpp
@@ -8,10 +11,12 @@ add_library(clod_engine STATIC
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   solver/simulation.cpp
+  solver/mesh_contacts.cpp
   solver/time_step.cpp
+  motion/prescribed_motion.cpp
 )
 target_include_directories(clod_engine PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(clod_engine PUBLIC OpenMP::OpenMP_CXX)
+target_link_libraries(clod_engine PUBLIC OpenMP::OpenMP_CXX clod_geometry)
 
 # Scene files, writers and run bookkeeping.
 add_library(clod_io STATIC
@@ -33,9 +38,10 @@ endif()
 
 add_library(clod_app STATIC
   app/cmd_run.cpp
+  app/cmd_shape.cpp
   app/progress.cpp
 )
-target_link_libraries(clod_app PUBLIC clod_io CLI11::CLI11)
+target_link_libraries(clod_app PUBLIC clod_io clod_geometry CLI11::CLI11)
 if(TARGET clod_doe AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/cmd_doe.cpp)
   target_sources(clod_app PRIVATE app/cmd_doe.cpp)
   target_link_libraries(clod_app PUBLIC clod_doe)

@@ -35,12 +35,15 @@ clod_test(neighbor_tests
 clod_test(solver_tests
   solver/determinism_test.cpp
   solver/simulation_test.cpp
+  solver/mesh_contact_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
 )
 add_dependencies(io_tests clod)
+
+add_subdirectory(geometry)
 
 if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt AND TARGET clod_doe)
   add_subdirectory(doe)

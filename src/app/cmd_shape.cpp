@@ -43,12 +43,14 @@ const std::map<std::string, std::vector<std::string>>& kind_parameters() {
       {"box", {"length", "width", "height", "wall-thickness"}},
       {"cylinder", {"radius", "height", "segments"}},
       {"funnel", {"top-diameter", "bottom-diameter", "height", "segments", "rings"}},
-      {"punch-square", {"length", "width", "thickness", "tip-length", "inclination-deg",
-                        "wheel-radius"}},
-      {"punch-cone", {"length", "width", "thickness", "tip-length", "segments",
-                      "inclination-deg", "wheel-radius"}},
-      {"punch-bionic", {"length", "width", "thickness", "tip-thickness", "stations",
-                        "inclination-deg", "wheel-radius"}},
+      {"punch-square",
+       {"length", "width", "thickness", "tip-length", "inclination-deg", "wheel-radius"}},
+      {"punch-cone",
+       {"length", "width", "thickness", "tip-length", "segments", "inclination-deg",
+        "wheel-radius"}},
+      {"punch-bionic",
+       {"length", "width", "thickness", "tip-thickness", "stations", "inclination-deg",
+        "wheel-radius"}},
   };
   return table;
 }
@@ -130,7 +132,7 @@ Generated generate(const ShapeOptions& o) {
     g.mesh = make_open_box(p);
     g.open_surface = p.wall_thickness == 0.0;
     g.description = g.open_surface ? "open surface: floor and four walls, normals into the bin"
-                                   : "closed thin-walled shell";
+                                   : "closed thin-walled shell, consistently oriented";
   } else if (o.kind == "cylinder") {
     CylinderParams p;
     take(o, "radius", o.radius, p.radius);
@@ -150,6 +152,7 @@ Generated generate(const ShapeOptions& o) {
   } else if (o.kind == "punch-square") {
     SquarePunchParams p;
     take_dimensions(o, p.size);
+    p.tip_length = std::min(p.tip_length, p.size.length);  // a short punch: all tip
     take(o, "tip-length", o.tip_length, p.tip_length);
     g.mesh = make_square_punch(p);
   } else if (o.kind == "punch-cone") {
@@ -216,9 +219,9 @@ int run_shape(const ShapeOptions& o) {
   const Vec3 size = box.size();
   std::printf("%s: %zu triangles, %zu vertices, %s\n", o.kind.c_str(), g.mesh.triangles.size(),
               g.mesh.vertices.size(),
-              g.open_surface ? g.description
-                             : (*g.description ? g.description
-                                               : "closed and consistently oriented"));
+              g.open_surface
+                  ? g.description
+                  : (*g.description ? g.description : "closed and consistently oriented"));
   std::printf("  bounding box: x [%.6g, %.6g], y [%.6g, %.6g], z [%.6g, %.6g] m\n", box.min.x,
               box.max.x, box.min.y, box.max.y, box.min.z, box.max.z);
   std::printf("  size: %.6g x %.6g x %.6g m\n", size.x, size.y, size.z);
@@ -227,8 +230,7 @@ int run_shape(const ShapeOptions& o) {
   else
     std::printf("  volume: %.6g m^3; area %.6g m^2\n", check.volume, surface_area(g.mesh));
   std::printf("  wrote %s (%s STL%s)\n", o.out.c_str(), o.ascii ? "ASCII" : "binary",
-              o.scale == 1.0 ? ", metres"
-                             : (", coordinates x " + std::to_string(o.scale)).c_str());
+              o.scale == 1.0 ? ", metres" : (", coordinates x " + std::to_string(o.scale)).c_str());
   return 0;
 }
 
@@ -236,8 +238,9 @@ int run_shape(const ShapeOptions& o) {
 
 void register_shape_command(CLI::App& app) {
   auto o = std::make_shared<ShapeOptions>();
-  CLI::App* cmd = app.add_subcommand("shape", "Write a generated mesh (plate, soil bin, funnel, "
-                                              "punches...) as an STL file");
+  CLI::App* cmd = app.add_subcommand("shape",
+                                     "Write a generated mesh (plate, soil bin, funnel, "
+                                     "punches...) as an STL file");
   std::vector<std::string> kinds;
   for (const auto& entry : kind_parameters()) kinds.push_back(entry.first);
   cmd->add_option("kind", o->kind,
@@ -271,7 +274,8 @@ void register_shape_command(CLI::App& app) {
   integer("rings", o->rings, "Funnel bands along the height");
   integer("stations", o->stations, "Bionic punch cross-sections along the length");
   o->given["divisions"] =
-      cmd->add_option("--divisions", o->divisions, "Plate cells: N (both) or NX NY")->expected(1, 2);
+      cmd->add_option("--divisions", o->divisions, "Plate cells: N (both) or NX NY")
+          ->expected(1, 2);
   cmd->footer(defaults_text());
   cmd->callback([o] {
     int code = 0;

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "app/cmd_shape.hpp"
 #include "app/commands.hpp"
 #include "version.hpp"
 #ifdef CLOD_HAVE_DOE
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(clod::kVersion) + " (" + clod::kGitRevision + ")");
   clod::register_run_command(app);
   clod::register_validate_command(app);
+  clod::register_shape_command(app);
 #ifdef CLOD_HAVE_DOE
   clod::register_doe_command(app);
 #endif

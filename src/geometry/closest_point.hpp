@@ -36,7 +36,9 @@ enum class TriangleFeature : std::uint8_t {
 CLOD_HD bool is_edge(TriangleFeature f) {
   return f == TriangleFeature::edge0 || f == TriangleFeature::edge1 || f == TriangleFeature::edge2;
 }
-CLOD_HD bool is_vertex(TriangleFeature f) { return static_cast<std::uint8_t>(f) >= 4; }
+CLOD_HD bool is_vertex(TriangleFeature f) {
+  return static_cast<std::uint8_t>(f) >= 4;
+}
 /// k of edge k or vertex k; −1 for the face.
 CLOD_HD int feature_index(TriangleFeature f) {
   const int i = static_cast<int>(f);

@@ -82,10 +82,14 @@ TriangleMesh finish(TriangleMesh mesh) {
 Vec3 ellipse_point(int k, int n, double a, double b, double z) {
   if ((4 * k) % n == 0) {
     switch ((4 * k / n) % 4) {
-      case 0: return {a, 0.0, z};
-      case 1: return {0.0, b, z};
-      case 2: return {-a, 0.0, z};
-      default: return {0.0, -b, z};
+      case 0:
+        return {a, 0.0, z};
+      case 1:
+        return {0.0, b, z};
+      case 2:
+        return {-a, 0.0, z};
+      default:
+        return {0.0, -b, z};
     }
   }
   const double angle = 2.0 * kPi * k / n;
@@ -130,8 +134,10 @@ TriangleMesh loft(const std::vector<std::vector<Vec3>>& rings, Cap top, Cap bott
     if (kind == Cap::none) return;
     if (kind == Cap::fan) {
       for (std::size_t k = 1; k + 1 < n; ++k) {
-        if (up) mesh.triangles.push_back({at(r, 0), at(r, k), at(r, k + 1)});
-        else mesh.triangles.push_back({at(r, 0), at(r, k + 1), at(r, k)});
+        if (up)
+          mesh.triangles.push_back({at(r, 0), at(r, k), at(r, k + 1)});
+        else
+          mesh.triangles.push_back({at(r, 0), at(r, k + 1), at(r, k)});
       }
       return;
     }
@@ -139,8 +145,10 @@ TriangleMesh loft(const std::vector<std::vector<Vec3>>& rings, Cap top, Cap bott
     for (std::size_t k = 0; k < n; ++k) centre += rings[r][k];
     const std::uint32_t c = add_vertex(mesh, centre / static_cast<double>(n));
     for (std::size_t k = 0; k < n; ++k) {
-      if (up) mesh.triangles.push_back({c, at(r, k), at(r, k + 1)});
-      else mesh.triangles.push_back({c, at(r, k + 1), at(r, k)});
+      if (up)
+        mesh.triangles.push_back({c, at(r, k), at(r, k + 1)});
+      else
+        mesh.triangles.push_back({c, at(r, k + 1), at(r, k)});
     }
   };
   cap(0, top, true);
@@ -149,7 +157,9 @@ TriangleMesh loft(const std::vector<std::vector<Vec3>>& rings, Cap top, Cap bott
 }
 
 // Linear interpolation that returns exactly a at t = 0 and b at t = 1.
-double lerp(double a, double b, double t) { return a * (1.0 - t) + b * t; }
+double lerp(double a, double b, double t) {
+  return a * (1.0 - t) + b * t;
+}
 
 }  // namespace
 
@@ -259,8 +269,8 @@ TriangleMesh make_cone_punch(const ConePunchParams& p) {
   std::vector<std::vector<Vec3>> rings{ellipse_ring(p.segments, a, b, 0.0)};
   if (p.tip_length < d.length)
     rings.push_back(ellipse_ring(p.segments, a, b, -(d.length - p.tip_length)));
-  rings.push_back(std::vector<Vec3>(static_cast<std::size_t>(p.segments),
-                                    Vec3{0.0, 0.0, -d.length}));
+  rings.push_back(
+      std::vector<Vec3>(static_cast<std::size_t>(p.segments), Vec3{0.0, 0.0, -d.length}));
   return loft(rings, Cap::centre, Cap::none);
 }
 
@@ -304,7 +314,7 @@ TriangleMesh make_bionic_punch(const BionicPunchParams& p) {
   for (int i = 0; i <= p.stations; ++i) {
     const double f = static_cast<double>(i) / p.stations;  // 0 at the root, 1 at the tip
     const double s = d.length * f;
-    const double z = -s;
+    const double z = 0.0 - s;  // +0 at the root, not −0
     // Clamp: round-off must not push the contour past the back face near the tip.
     const double w = std::max(0.0, bionic_punch_width(p, s));
     const double x = i == 0 ? -back : back - w;  // the root spans the width exactly

@@ -14,15 +14,16 @@ namespace clod {
 // ---- plate -----------------------------------------------------------------------------------
 
 struct PlateParams {
-  double length = 0.30;        ///< along x (m)
-  double width = 0.30;         ///< along y (m)
-  double thickness = 0.005;    ///< along z (m)
-  int divisions_length = 1;    ///< cells along x of every face (more: many small triangles)
-  int divisions_width = 1;     ///< cells along y
+  double length = 0.30;      ///< along x (m)
+  double width = 0.30;       ///< along y (m)
+  double thickness = 0.005;  ///< along z (m)
+  int divisions_length = 1;  ///< cells along x of every face (more: many small triangles)
+  int divisions_width = 1;   ///< cells along y
 };
 /// A thin box: x ∈ [−L/2, L/2], y ∈ [−W/2, W/2], z ∈ [−thickness, 0], so the top face is the
-/// plane z = 0. Each face is a grid of divisions × divisions cells of two triangles, the
-/// side faces one cell high; 4(nx ny + nx + ny) triangles.
+/// plane z = 0. Top and bottom are grids of divisions_length × divisions_width cells of two
+/// triangles, the side faces one cell high with the same divisions along their length (so
+/// edges match); 4(nx ny + nx + ny) triangles.
 TriangleMesh make_plate(const PlateParams& p = {});
 
 // ---- soil bin (open-top box) -----------------------------------------------------------------
@@ -59,11 +60,11 @@ TriangleMesh make_cylinder(const CylinderParams& p = {});
 // ---- funnel ----------------------------------------------------------------------------------
 
 struct FunnelParams {
-  double top_diameter = 0.140;    ///< (m) the study's repose-angle funnel: 14.0 cm
+  double top_diameter = 0.140;     ///< (m) the study's repose-angle funnel: 14.0 cm
   double bottom_diameter = 0.026;  ///< (m) outlet: 2.6 cm
-  double height = 0.125;          ///< (m) 12.5 cm
-  int segments = 64;              ///< around the axis, a multiple of 4 (≥ 8)
-  int rings = 32;                 ///< bands along the height (keeps triangles compact)
+  double height = 0.125;           ///< (m) 12.5 cm
+  int segments = 64;               ///< around the axis, a multiple of 4 (≥ 8)
+  int rings = 32;                  ///< bands along the height (keeps triangles compact)
 };
 /// A frustum with both ends open, zero wall thickness: axis z, outlet (bottom_diameter) at
 /// z = 0, mouth (top_diameter) at z = height. An open surface (check_oriented_surface) whose

@@ -34,7 +34,9 @@ void write_u32le(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
 }
 
-float read_f32le(const unsigned char* p) { return std::bit_cast<float>(read_u32le(p)); }
+float read_f32le(const unsigned char* p) {
+  return std::bit_cast<float>(read_u32le(p));
+}
 
 void write_f32le(std::string& out, double v) {
   write_u32le(out, std::bit_cast<std::uint32_t>(static_cast<float>(v)));
@@ -47,7 +49,9 @@ bool iequals(std::string_view a, std::string_view b) {
          });
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // ASCII STL is text: a control character other than white space means binary data.
 std::size_t first_binary_byte(std::string_view bytes) {
@@ -83,10 +87,10 @@ Soup parse_binary(std::string_view bytes, const std::string& source) {
   const std::uint64_t expected = kPreambleBytes + kTriangleBytes * n;
   if (size < expected) {
     const std::uint64_t complete = (size - kPreambleBytes) / kTriangleBytes;
-    throw StlError(source + ": binary STL is truncated: its header declares " +
-                   std::to_string(n) + " triangles (84 + 50 x " + std::to_string(n) + " = " +
-                   std::to_string(expected) + " bytes) but the file ends at byte offset " +
-                   std::to_string(size) + ", inside triangle " + std::to_string(complete) +
+    throw StlError(source + ": binary STL is truncated: its header declares " + std::to_string(n) +
+                   " triangles (84 + 50 x " + std::to_string(n) + " = " + std::to_string(expected) +
+                   " bytes) but the file ends at byte offset " + std::to_string(size) +
+                   ", inside triangle " + std::to_string(complete) +
                    " (counting from 0; it starts at byte offset " +
                    std::to_string(kPreambleBytes + kTriangleBytes * complete) +
                    "); re-export or copy the file again");
@@ -108,8 +112,8 @@ Soup parse_binary(std::string_view bytes, const std::string& source) {
       for (int axis = 0; axis < 3; ++axis) v[k][axis] = read_f32le(p + 12 * k + 4 * axis);
     for (int k = 1; k < 4; ++k) {
       if (!std::isfinite(v[k].x) || !std::isfinite(v[k].y) || !std::isfinite(v[k].z))
-        throw StlError(source + ": binary STL triangle " + std::to_string(t) +
-                       " (byte offset " + std::to_string(kPreambleBytes + kTriangleBytes * t) +
+        throw StlError(source + ": binary STL triangle " + std::to_string(t) + " (byte offset " +
+                       std::to_string(kPreambleBytes + kTriangleBytes * t) +
                        ") has a non-finite corner coordinate (NaN or infinity); repair or "
                        "re-export the file");
       soup.corners.push_back(v[k]);
@@ -186,7 +190,8 @@ class AsciiParser {
       expect("endloop", "after three vertices (a facet has exactly three vertices)");
       expect("endfacet", "after 'endloop'");
     }
-    if (facets_ == 0) throw StlError(source_ + ": ASCII STL contains no facets; re-export the part");
+    if (facets_ == 0)
+      throw StlError(source_ + ": ASCII STL contains no facets; re-export the part");
     return soup;
   }
 
@@ -275,8 +280,9 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& source,
   check_scale(options.scale, "import");
   if (!std::isfinite(options.merge_tolerance) || options.merge_tolerance < 0.0 ||
       options.merge_tolerance >= 0.01)
-    throw StlError(source + ": STL merge_tolerance must be in [0, 0.01) (a fraction of the "
-                            "bounding-box diagonal), got " +
+    throw StlError(source +
+                   ": STL merge_tolerance must be in [0, 0.01) (a fraction of the "
+                   "bounding-box diagonal), got " +
                    std::to_string(options.merge_tolerance));
   if (bytes.empty()) throw StlError(source + ": the file is empty (0 bytes); re-export the STL");
 
@@ -292,7 +298,8 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& source,
   if (!binary)
     binary = !begins_with_solid(bytes) || first_binary_byte(bytes) != std::string_view::npos;
   local.binary = binary;
-  Soup soup = binary ? parse_binary(bytes, source) : AsciiParser(bytes, source).parse(local.solid_name);
+  Soup soup =
+      binary ? parse_binary(bytes, source) : AsciiParser(bytes, source).parse(local.solid_name);
 
   TriangleMesh mesh;
   mesh.vertices = std::move(soup.corners);
@@ -382,8 +389,7 @@ std::string format_stl(const TriangleMesh& mesh, const StlWriteOptions& options)
   return out;
 }
 
-void write_stl(const TriangleMesh& mesh, const std::string& path,
-               const StlWriteOptions& options) {
+void write_stl(const TriangleMesh& mesh, const std::string& path, const StlWriteOptions& options) {
   const std::string bytes = format_stl(mesh, options);
   const fs::path target(path);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();

@@ -61,7 +61,7 @@ enum class StlFormat { binary, ascii };
 
 struct StlWriteOptions {
   StlFormat format = StlFormat::binary;
-  double scale = 1.0;              ///< coordinates × scale in the file (1000 writes millimetres)
+  double scale = 1.0;               ///< coordinates × scale in the file (1000 writes millimetres)
   std::string solid_name = "clod";  ///< ASCII "solid NAME"; binary header text
 };
 

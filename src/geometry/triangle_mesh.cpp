@@ -76,9 +76,9 @@ std::vector<std::uint32_t> representatives(const std::vector<Vec3>& v, double to
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find({static_cast<std::uint64_t>(cx + dx),
-                                     static_cast<std::uint64_t>(cy + dy),
-                                     static_cast<std::uint64_t>(cz + dz)});
+          const auto it =
+              grid.find({static_cast<std::uint64_t>(cx + dx), static_cast<std::uint64_t>(cy + dy),
+                         static_cast<std::uint64_t>(cz + dz)});
           if (it == grid.end()) continue;
           for (const std::uint32_t j : it->second)
             if (j < best && norm2(v[i] - v[j]) <= tol2) best = j;
@@ -145,8 +145,8 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool closed) {
     if (check.degenerate_triangles++ == 0) {
       const TriangleIndices& tri = mesh.triangles[t];
       degenerate_example = "triangle " + std::to_string(t) + " with " +
-                           format_vertex(mesh, tri[0]) + ", " + format_vertex(mesh, tri[1]) +
-                           ", " + format_vertex(mesh, tri[2]);
+                           format_vertex(mesh, tri[0]) + ", " + format_vertex(mesh, tri[1]) + ", " +
+                           format_vertex(mesh, tri[2]);
     }
   }
 
@@ -182,8 +182,8 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool closed) {
         open_example = edge_text(edges[i]) + " of triangle " + std::to_string(edges[i].triangle);
     } else if (uses > 2) {
       if (check.non_manifold_edges++ == 0) {
-        non_manifold_example = edge_text(edges[i]) + " is used by " + std::to_string(uses) +
-                               " triangles:";
+        non_manifold_example =
+            edge_text(edges[i]) + " is used by " + std::to_string(uses) + " triangles:";
         for (std::size_t k = i; k < j && k < i + 4; ++k)
           non_manifold_example += " " + std::to_string(edges[k].triangle);
         if (uses > 4) non_manifold_example += " ...";
@@ -199,10 +199,10 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool closed) {
 
   check.volume = signed_volume(mesh);
   if (check.degenerate_triangles > 0)
-    problems.push_back(
-        format_count(check.degenerate_triangles, "degenerate triangle has", "degenerate triangles have") +
-        " zero area (e.g. " + degenerate_example +
-        "); remove them, e.g. by welding their vertices, or re-export the mesh");
+    problems.push_back(format_count(check.degenerate_triangles, "degenerate triangle has",
+                                    "degenerate triangles have") +
+                       " zero area (e.g. " + degenerate_example +
+                       "); remove them, e.g. by welding their vertices, or re-export the mesh");
   if (closed && check.open_edges > 0)
     problems.push_back(
         "the mesh is not closed: " +
@@ -315,7 +315,9 @@ void transform(TriangleMesh& mesh, const Quat& q, const Vec3& offset) {
   for (Vec3& p : mesh.vertices) p = clod::rotate(q, p) + offset;
 }
 
-void scale(TriangleMesh& mesh, double s, const Vec3& center) { scale(mesh, Vec3{s, s, s}, center); }
+void scale(TriangleMesh& mesh, double s, const Vec3& center) {
+  scale(mesh, Vec3{s, s, s}, center);
+}
 
 void scale(TriangleMesh& mesh, const Vec3& factors, const Vec3& center) {
   for (int axis = 0; axis < 3; ++axis)
@@ -380,8 +382,12 @@ WeldStats weld_vertices(TriangleMesh& mesh, double tolerance) {
   return stats;
 }
 
-MeshCheck check_closed_and_oriented(const TriangleMesh& mesh) { return check_mesh(mesh, true); }
+MeshCheck check_closed_and_oriented(const TriangleMesh& mesh) {
+  return check_mesh(mesh, true);
+}
 
-MeshCheck check_oriented_surface(const TriangleMesh& mesh) { return check_mesh(mesh, false); }
+MeshCheck check_oriented_surface(const TriangleMesh& mesh) {
+  return check_mesh(mesh, false);
+}
 
 }  // namespace clod

@@ -74,9 +74,9 @@ void append(TriangleMesh& mesh, const TriangleMesh& other);
 // ---- topology ------------------------------------------------------------------------------
 
 struct WeldStats {
-  std::size_t merged_vertices = 0;     ///< vertices that were replaced by an earlier one
-  std::size_t dropped_triangles = 0;   ///< triangles that lost a corner (two merged vertices)
-  std::size_t unused_vertices = 0;     ///< vertices no triangle uses, removed
+  std::size_t merged_vertices = 0;    ///< vertices that were replaced by an earlier one
+  std::size_t dropped_triangles = 0;  ///< triangles that lost a corner (two merged vertices)
+  std::size_t unused_vertices = 0;    ///< vertices no triangle uses, removed
 };
 
 /// Merges vertices closer than `tolerance` (m; 0 = bitwise equal coordinates, with −0 == +0)

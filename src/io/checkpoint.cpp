@@ -113,6 +113,14 @@ void write_checkpoint(const std::string& path, const SimulationState& s,
   w.vector(s.neighbors.partner);
   w.vector(s.neighbors.history);
   w.value(static_cast<std::uint64_t>(s.neighbors.builds));
+  w.value(static_cast<std::uint64_t>(s.factories.size()));
+  for (const std::string& f : s.factories) w.text(f);
+  w.vector(s.mesh_contacts.offsets);
+  w.vector(s.mesh_contacts.candidate_mesh);
+  w.vector(s.mesh_contacts.candidate_triangle);
+  w.vector(s.mesh_contacts.slot_base);
+  w.vector(s.mesh_contacts.slots);
+  w.vector(s.mesh_contacts.world_at_build);
   write_file_atomically(path, w.bytes());
 }
 
@@ -162,6 +170,14 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   s.neighbors.partner = r.vector<std::uint32_t>();
   s.neighbors.history = r.vector<ContactHistory>();
   s.neighbors.builds = r.value<std::uint64_t>();
+  const auto factories = r.value<std::uint64_t>();
+  for (std::uint64_t k = 0; k < factories; ++k) s.factories.push_back(r.text());
+  s.mesh_contacts.offsets = r.vector<std::uint32_t>();
+  s.mesh_contacts.candidate_mesh = r.vector<std::uint32_t>();
+  s.mesh_contacts.candidate_triangle = r.vector<std::uint32_t>();
+  s.mesh_contacts.slot_base = r.vector<std::int32_t>();
+  s.mesh_contacts.slots = r.vector<MeshContactSlot>();
+  s.mesh_contacts.world_at_build = r.vector<Vec3>();
   if (!r.done()) throw std::runtime_error(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
   for (std::size_t size :

@@ -8,7 +8,7 @@
 
 namespace clod {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 /// Writes `state` (and the scene digest it belongs to) to `path` atomically.
 void write_checkpoint(const std::string& path, const SimulationState& state,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "contact/contact_law.hpp"
+#include "geometry/closest_point.hpp"
 
 namespace clod {
 
@@ -108,6 +109,9 @@ void Simulation::rebuild() {
     }
   }
   neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
+  if (!meshes_.empty()) {
+    mesh_contacts_.build(particles_, meshes_, extra, old_slot, listed_count_);
+  }
   reference_position_ = particles_.position;
   listed_count_ = particles_.size();
   pending_insertions_ = false;
@@ -184,6 +188,9 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
   const std::size_t walls = walls_.size();
   const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;
   wall_block_force_.assign(blocks * walls, Vec3{});
+  const std::size_t meshes_count = meshes_.size();
+  mesh_block_force_.assign(blocks * meshes_count, Vec3{});
+  mesh_block_torque_.assign(blocks * meshes_count, Vec3{});
   Particles& p = particles_;
   const double half_dt = 0.5 * settings_.time_step;
   const Vec3 g = settings_.gravity;
@@ -226,6 +233,13 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
         t += out.torque_i;
         wall_block_force_[b * walls + w] -= out.force;
       }
+      if (meshes_count > 0) {
+        const MeshContactResult mesh = mesh_contacts_.evaluate(
+            i, p, meshes_, materials_, cohesive_gap_bound_, history_dt,
+            &mesh_block_force_[b * meshes_count], &mesh_block_torque_[b * meshes_count]);
+        f += mesh.force;
+        t += mesh.torque;
+      }
       p.force[i] = f;
       p.torque[i] = t;
       if (kick) {
@@ -260,7 +274,15 @@ void Simulation::step() {
   time_ += dt;
   ++step_;
   check_finite(worst);
-  if (pending_insertions_ || worst > 0.25 * skin_ * skin_) rebuild();
+  // Particle and tool each may move skin/2 before a pair at the cutoff could touch.
+  double tool_moved = 0.0;
+  if (!meshes_.empty()) {
+    for (MeshBody& body : meshes_) {
+      if (body.moves()) body.place(time_);
+    }
+    tool_moved = mesh_contacts_.max_mesh_displacement(meshes_);
+  }
+  if (pending_insertions_ || worst > 0.25 * skin_ * skin_ || tool_moved > 0.5 * skin_) rebuild();
   compute_forces(dt, true);
 }
 
@@ -274,7 +296,8 @@ SimulationState Simulation::save_state() const {
                         listed_count_,
                         wall_history_,
                         neighbors_.save(),
-                        {}};
+                        {},
+                        mesh_contacts_.save()};
   for (const ParticleFactory& f : factories_) state.factories.push_back(f.save());
   return state;
 }
@@ -286,6 +309,37 @@ bool Simulation::factories_finished() const {
   return true;
 }
 
+bool Simulation::clear_of_tools(const Vec3& x, double r) const {
+  for (const MeshBody& body : meshes_) {
+    for (const TriangleIndices& tri : body.local.triangles) {
+      const Vec3 &a = body.world[tri[0]], &b = body.world[tri[1]], &c = body.world[tri[2]];
+      bool far = false;
+      for (int k = 0; k < 3 && !far; ++k) {
+        far = std::min({a[k], b[k], c[k]}) > x[k] + r || std::max({a[k], b[k], c[k]}) < x[k] - r;
+      }
+      if (!far && norm2(x - closest_point_on_triangle(x, a, b, c).point) < r * r) return false;
+    }
+  }
+  return true;
+}
+
+void Simulation::add_mesh(MeshBody mesh) {
+  mesh.place(time_);
+  meshes_.push_back(std::move(mesh));
+  pending_insertions_ = true;
+}
+
+Wrench Simulation::mesh_wrench(std::size_t m) const {
+  Wrench w;
+  const std::size_t count = meshes_.size();
+  if (count == 0) return w;
+  for (std::size_t b = 0; b * count + m < mesh_block_force_.size(); ++b) {
+    w.force += mesh_block_force_[b * count + m];
+    w.torque += mesh_block_torque_[b * count + m];
+  }
+  return w;
+}
+
 void Simulation::insert_due_particles() {
   // Factories stalled this long have a full or blocked region: a clear error beats a run that
   // silently never gets its particles.
@@ -294,7 +348,7 @@ void Simulation::insert_due_particles() {
     for (const PlaneWall& w : walls_) {
       if (w.distance(x) < r) return false;
     }
-    return !domain_.outside(x);
+    return !domain_.outside(x) && clear_of_tools(x, r);
   };
   for (ParticleFactory& factory : factories_) {
     if (factory.finished()) continue;
@@ -338,6 +392,8 @@ void Simulation::restore_state(SimulationState state) {
                              " factories, this scene has " + std::to_string(factories_.size()));
   }
   for (std::size_t k = 0; k < factories_.size(); ++k) factories_[k].restore(state.factories[k]);
+  for (MeshBody& body : meshes_) body.place(time_);
+  mesh_contacts_.restore(std::move(state.mesh_contacts), meshes_);
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);

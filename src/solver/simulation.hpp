@@ -10,11 +10,13 @@
 
 #include "contact/contact_history.hpp"
 #include "contact/material_table.hpp"
+#include "geometry/mesh_body.hpp"
 #include "geometry/plane_wall.hpp"
 #include "neighbor/domain.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/factory.hpp"
 #include "particles/particles.hpp"
+#include "solver/mesh_contacts.hpp"
 #include "solver/phase_timers.hpp"
 
 namespace clod {
@@ -32,6 +34,12 @@ struct SimulationState {
   std::vector<ContactHistory> wall_history;
   NeighborList::Saved neighbors;
   std::vector<std::string> factories;  ///< ParticleFactory::save() of each factory
+  MeshContacts::Saved mesh_contacts;
+};
+
+/// Force and torque on a tool, the torque about its reference point.
+struct Wrench {
+  Vec3 force, torque;
 };
 
 struct SimulationSettings {
@@ -51,6 +59,12 @@ class Simulation {
   /// Adds a factory; it inserts its particles at the start of the steps when they are due.
   void add_factory(const FactorySpec& spec) { factories_.emplace_back(spec); }
   const std::vector<ParticleFactory>& factories() const { return factories_; }
+  /// Adds a tool (before the first step); it is placed where its motion has it at t = 0.
+  void add_mesh(MeshBody mesh);
+  const std::vector<MeshBody>& meshes() const { return meshes_; }
+  /// Force and torque the particles exert on mesh m this step.
+  Wrench mesh_wrench(std::size_t m) const;
+  std::size_t active_mesh_contacts() const { return mesh_contacts_.active_contacts(); }
   /// True when every factory has inserted all its particles.
   bool factories_finished() const;
 
@@ -89,6 +103,7 @@ class Simulation {
  private:
   void rebuild();
   void insert_due_particles();
+  bool clear_of_tools(const Vec3& x, double r) const;
   void check_finite(double worst_displacement2) const;
   void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
@@ -99,6 +114,9 @@ class Simulation {
   Domain domain_;
   std::vector<PlaneWall> walls_;
   std::vector<ParticleFactory> factories_;
+  std::vector<MeshBody> meshes_;
+  MeshContacts mesh_contacts_;
+  std::vector<Vec3> mesh_block_force_, mesh_block_torque_;  // [block * meshes + mesh]
   SimulationSettings settings_;
   NeighborList neighbors_;
   PhaseTimers timers_;

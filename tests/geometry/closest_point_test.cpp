@@ -122,7 +122,7 @@ TEST(ClosestPoint, RandomTrianglesMatchIndependentMethodAndFeatureMeaning) {
       EXPECT_NEAR(norm(cross(d, n)), 0.0, 1e-12);  // p − q along the normal
     } else if (is_edge(r.feature)) {
       const Vec3 e = v[(k + 1) % 3] - v[k];
-      EXPECT_NEAR(dot(d, e), 0.0, 1e-12);                      // perpendicular to the edge
+      EXPECT_NEAR(dot(d, e), 0.0, 1e-12);                       // perpendicular to the edge
       EXPECT_NEAR(norm(cross(r.point - v[k], e)), 0.0, 1e-12);  // on the edge's line
     } else {
       EXPECT_EQ(r.point, v[k]);
@@ -141,8 +141,9 @@ TEST(ClosestPoint, NoSampledPointOfTheTriangleIsCloser) {
   for (int trial = 0; trial < 40; ++trial) {
     Vec3 v[3];
     for (Vec3& x : v) x = {u(rng), u(rng), u(rng)};
-    const Vec3 p = trial % 2 ? Vec3{2 * u(rng), 2 * u(rng), 2 * u(rng)}
-                             : (v[0] + v[1] + v[2]) / 3.0 + Vec3{0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+    const Vec3 p =
+        trial % 2 ? Vec3{2 * u(rng), 2 * u(rng), 2 * u(rng)}
+                  : (v[0] + v[1] + v[2]) / 3.0 + Vec3{0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
     const double d = norm(p - closest_point_on_triangle(p, v[0], v[1], v[2]).point);
     const double sampled = brute_force_distance(p, v, n);
     const double spacing = std::max({norm(v[1] - v[0]), norm(v[2] - v[1]), norm(v[0] - v[2])}) / n;

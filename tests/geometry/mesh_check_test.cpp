@@ -16,8 +16,7 @@ TEST(MeshCheck, ClosedCubePasses) {
   EXPECT_TRUE(c.ok);
   EXPECT_EQ(c.message, "");
   EXPECT_DOUBLE_EQ(c.volume, 0.125);
-  EXPECT_EQ(c.open_edges + c.non_manifold_edges + c.misoriented_edges + c.degenerate_triangles,
-            0u);
+  EXPECT_EQ(c.open_edges + c.non_manifold_edges + c.misoriented_edges + c.degenerate_triangles, 0u);
 }
 
 TEST(MeshCheck, OpenMeshIsNamedWithAnEdge) {
@@ -48,7 +47,7 @@ TEST(MeshCheck, FlippedTriangleIsInconsistentOrientation) {
   EXPECT_FALSE(c.inverted);
   EXPECT_TRUE(contains(c.message, "orientation is inconsistent")) << c.message;
   EXPECT_TRUE(contains(c.message, "same direction")) << c.message;
-  EXPECT_TRUE(contains(c.message, "triangles 4 and")) << c.message;
+  EXPECT_TRUE(contains(c.message, "in triangles 0 and 4)")) << c.message;
   EXPECT_FALSE(contains(c.message, "inverted")) << c.message;
   // An open surface must be consistently oriented too.
   EXPECT_FALSE(check_oriented_surface(m).ok);

@@ -47,9 +47,15 @@ TriangleMesh in_file_order(const TriangleMesh& m) {
   return s;
 }
 
+// Through a volatile: GCC 12.2 at -O2 miscompiles p = {float(p.x), float(p.y), ...} (its SLP
+// vectorizer drops the x and y conversions; -fno-tree-slp-vectorize avoids it).
+double to_float(double x) {
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+
 TriangleMesh rounded_to_float(TriangleMesh m) {
-  for (Vec3& p : m.vertices)
-    p = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+  for (Vec3& p : m.vertices) p = {to_float(p.x), to_float(p.y), to_float(p.z)};
   return m;
 }
 
@@ -75,8 +81,8 @@ TEST(Stl, BinaryRoundsToFloat32) {
   TriangleMesh m = test::tetrahedron();
   scale(m, 0.1);  // 0.1 is not a float
   const TriangleMesh r = parse_stl(format_stl(m), "memory");
-  EXPECT_EQ(r.vertices[1].x, static_cast<double>(0.1f));
-  EXPECT_NE(r.vertices[1].x, 0.1);
+  EXPECT_EQ(bounding_box(r).max.x, static_cast<double>(0.1f));
+  EXPECT_NE(bounding_box(r).max.x, 0.1);
 }
 
 TEST(Stl, AsciiRoundTripIsExactForAnyDouble) {
@@ -170,8 +176,7 @@ TEST(Stl, FlippedFacetNormalsAreCounted) {
 TEST(Stl, MergeToleranceJoinsCornersThatDifferByRounding) {
   // A cube whose shared corners were printed with different rounding.
   TriangleMesh s = test::soup(test::cube(0.05));
-  for (std::size_t i = 0; i < s.vertices.size(); ++i)
-    s.vertices[i].x += (i % 3) * 1e-12;
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) s.vertices[i].x += (i % 3) * 1e-12;
   StlWriteOptions ascii;
   ascii.format = StlFormat::ascii;
   const std::string bytes = format_stl(s, ascii);
@@ -182,7 +187,9 @@ TEST(Stl, MergeToleranceJoinsCornersThatDifferByRounding) {
   EXPECT_EQ(merged.vertices.size(), 8u);
   EXPECT_EQ(info.merged_vertices, 28u);
   EXPECT_TRUE(check_closed_and_oriented(merged).ok);
-  EXPECT_TRUE(contains(stl_error([&] { parse_stl(bytes, "rounded.stl", {1.0, 0.5}); }),
+  EXPECT_TRUE(contains(stl_error([&] {
+                         parse_stl(bytes, "rounded.stl", {1.0, 0.5});
+                       }),
                        "merge_tolerance"));
 }
 
@@ -208,11 +215,12 @@ TEST(Stl, TruncatedBinaryNamesTheByteOffset) {
   EXPECT_TRUE(contains(e, "inside triangle 5")) << e;
   EXPECT_TRUE(contains(e, "re-export")) << e;
 
-  EXPECT_TRUE(contains(stl_error([&] { parse_stl(bytes.substr(0, 40), "short.stl"); }),
-                       "too short")) ;
+  EXPECT_TRUE(
+      contains(stl_error([&] { parse_stl(bytes.substr(0, 40), "short.stl"); }), "too short"));
   EXPECT_TRUE(contains(stl_error([&] { parse_stl(bytes + "xyz", "long.stl"); }),
                        "3 bytes after the 12 triangles"));
-  EXPECT_TRUE(contains(stl_error([&] { parse_stl("", "empty.stl"); }), "empty.stl: the file is empty"));
+  EXPECT_TRUE(
+      contains(stl_error([&] { parse_stl("", "empty.stl"); }), "empty.stl: the file is empty"));
   std::string none = bytes.substr(0, 84);
   none[80] = none[81] = none[82] = none[83] = '\0';
   EXPECT_TRUE(contains(stl_error([&] { parse_stl(none, "none.stl"); }), "no triangles"));
@@ -222,7 +230,7 @@ TEST(Stl, TruncatedAsciiNamesTheLine) {
   StlWriteOptions ascii;
   ascii.format = StlFormat::ascii;
   const std::string text = format_stl(test::cube(), ascii);
-  // Cut in the middle of the third facet's second vertex line (7 lines per facet after line 1).
+  // Cut the third facet (lines 16–22) after the keyword of its third vertex, line 20.
   std::size_t pos = 0;
   for (int line = 1; line < 1 + 2 * 7 + 5; ++line) pos = text.find('\n', pos) + 1;
   const std::string cut = text.substr(0, pos + 12);
@@ -252,8 +260,8 @@ TEST(Stl, MalformedAsciiNamesTheLineAndTheProblem) {
   EXPECT_TRUE(contains(n, "comma.stl:5: '0,5' is not a finite number")) << n;
   EXPECT_TRUE(contains(n, "y coordinate of the vertex 2")) << n;
 
-  EXPECT_TRUE(contains(stl_error([&] { parse_stl("solid x\nendsolid x\n", "nothing.stl"); }),
-                       "no facets"));
+  EXPECT_TRUE(
+      contains(stl_error([&] { parse_stl("solid x\nendsolid x\n", "nothing.stl"); }), "no facets"));
   EXPECT_TRUE(contains(stl_error([&] { parse_stl("solid x\nfacet normal 0 0 nan\n", "nan.stl"); }),
                        "nan.stl:2: 'nan' is not a finite number"));
 }
@@ -271,7 +279,9 @@ TEST(Stl, WritingIsAtomicAndFailsClearly) {
   EXPECT_EQ(files, 1);  // no temporary left behind
   const std::string e = stl_error([&] { write_stl(make_plate(), dir.file("missing/plate.stl")); });
   EXPECT_TRUE(contains(e, "does not exist")) << e;
-  EXPECT_TRUE(contains(stl_error([&] { format_stl(make_plate(), {StlFormat::binary, 0.0, ""}); }),
+  EXPECT_TRUE(contains(stl_error([&] {
+                         format_stl(make_plate(), {StlFormat::binary, 0.0, ""});
+                       }),
                        "scale"));
 }
 

@@ -21,7 +21,8 @@ TEST(TriangleMesh, CubeNormalsPointOutAndMeasuresAreExact) {
     EXPECT_NEAR(norm(n), 1.0, 1e-15);
     // Outward: from the centre towards the triangle's own centroid.
     const Vec3 c = (m.vertices[m.triangles[t][0]] + m.vertices[m.triangles[t][1]] +
-                    m.vertices[m.triangles[t][2]]) / 3.0;
+                    m.vertices[m.triangles[t][2]]) /
+                   3.0;
     EXPECT_GT(dot(n, c - centre), 0.0) << "triangle " << t;
     EXPECT_DOUBLE_EQ(triangle_area(m, t), 2.0);
   }
@@ -49,7 +50,7 @@ TEST(TriangleMesh, VolumeDoesNotDependOnPositionOrOrientation) {
   EXPECT_NEAR(signed_volume(m), 1e-6, 1e-15);  // far from the origin: no cancellation
   rotate(m, {1, 1, 1}, 0.7, {1000, -2000, 3000});
   EXPECT_NEAR(signed_volume(m), 1e-6, 1e-15);
-  EXPECT_NEAR(surface_area(m), 6e-4, 1e-15);
+  EXPECT_NEAR(surface_area(m), 6e-4, 1e-13);  // edges lose digits at |x| = 3000
 }
 
 TEST(TriangleMesh, RotateAboutACentre) {
@@ -145,8 +146,8 @@ TEST(TriangleMesh, ToleranceWeldJoinsNearbyCornersOnly) {
 TEST(TriangleMesh, WeldDropsCollapsedTrianglesAndUnusedVertices) {
   // A square pyramid whose apex ring of 4 coincident points collapses to one apex.
   TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                {.5, .5, 1}, {.5, .5, 1}, {.5, .5, 1}, {.5, .5, 1}, {9, 9, 9}};
+  m.vertices = {{0, 0, 0},   {1, 0, 0},   {1, 1, 0},   {0, 1, 0}, {.5, .5, 1},
+                {.5, .5, 1}, {.5, .5, 1}, {.5, .5, 1}, {9, 9, 9}};
   m.triangles = {{0, 2, 1}, {0, 3, 2}};
   for (std::uint32_t k = 0; k < 4; ++k) {
     const std::uint32_t a = k, b = (k + 1) % 4, c = 4 + (k + 1) % 4, d = 4 + k;

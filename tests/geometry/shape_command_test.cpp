@@ -1,0 +1,136 @@
+// `clod shape`: writes the STL, prints its measures, refuses what does not apply.
+#include <gtest/gtest.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/cmd_shape.hpp"
+#include "geometry/stl.hpp"
+#include "temp_folder.hpp"
+
+namespace clod {
+namespace {
+
+struct Result {
+  int code = 0;
+  std::string out, err;
+};
+
+Result run(std::vector<std::string> args) {
+  CLI::App app{"clod"};
+  app.require_subcommand(1);
+  register_shape_command(app);
+  args.insert(args.begin(), "clod");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  Result r;
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::Error& e) {
+    r.code = e.get_exit_code();
+    r.err = e.what();
+  }
+  r.out = testing::internal::GetCapturedStdout();
+  r.err += testing::internal::GetCapturedStderr();
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(ShapeCommand, WritesTheBionicPunchWithItsMeasures) {
+  test::TempFolder dir;
+  const std::string path = dir.file("bionic.stl");
+  const Result r = run({"shape", "punch-bionic", "--out", path});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "punch-bionic: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "triangles")) << r.out;
+  EXPECT_TRUE(contains(r.out, "closed and consistently oriented")) << r.out;
+  EXPECT_TRUE(contains(r.out, "size: 0.0363 x 0.03 x 0.074 m")) << r.out;
+  EXPECT_TRUE(contains(r.out, "volume: ")) << r.out;
+  const TriangleMesh m = read_stl(path);
+  EXPECT_TRUE(check_closed_and_oriented(m).ok);
+  EXPECT_NEAR(bounding_box(m).size().z, 0.074, 1e-8);
+}
+
+TEST(ShapeCommand, ParametersScaleAndAscii) {
+  test::TempFolder dir;
+  const std::string path = dir.file("cyl.stl");
+  const Result r = run({"shape", "cylinder", "--radius", "0.02", "--height", "0.05", "--segments",
+                        "16", "--scale", "1000", "--ascii", "--out", path});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "64 triangles")) << r.out;
+  EXPECT_TRUE(contains(r.out, "ASCII STL, coordinates x 1000")) << r.out;
+  StlInfo info;
+  const TriangleMesh mm = read_stl(path, {}, &info);
+  EXPECT_FALSE(info.binary);
+  EXPECT_NEAR(bounding_box(mm).size().x, 40.0, 1e-12);  // millimetres in the file
+  const TriangleMesh m = read_stl(path, {0.001, 0.0});
+  EXPECT_NEAR(bounding_box(m).size().z, 0.05, 1e-15);
+}
+
+TEST(ShapeCommand, OpenSurfacesAreSaidToBeOpen) {
+  test::TempFolder dir;
+  const Result r = run({"shape", "funnel", "--out", dir.file("f.stl")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "open surface")) << r.out;
+  EXPECT_TRUE(contains(r.out, "volume: none")) << r.out;
+  const Result b = run({"shape", "box", "--wall-thickness", "0", "--out", dir.file("b.stl")});
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_TRUE(contains(b.out, "10 triangles")) << b.out;
+  EXPECT_TRUE(contains(b.out, "open surface")) << b.out;
+}
+
+TEST(ShapeCommand, MountsOnAWheel) {
+  test::TempFolder dir;
+  const std::string path = dir.file("cone.stl");
+  const Result r = run({"shape", "punch-cone", "--wheel-radius", "0.15", "--inclination-deg", "80",
+                        "--ascii", "--out", path});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const TriangleMesh m = read_stl(path);
+  // The apex is 74 mm from the rim point (0, 0, −0.15), 10° off the radial direction.
+  double lowest = 0;
+  Vec3 apex;
+  for (const Vec3& v : m.vertices)
+    if (v.z < lowest) lowest = v.z, apex = v;
+  const Vec3 d = apex - Vec3{0, 0, -0.15};
+  EXPECT_NEAR(norm(d), 0.074, 1e-12);
+  EXPECT_NEAR(std::atan2(-d.x, -d.z) * 180 / 3.14159265358979323846, 10.0, 1e-9);
+}
+
+TEST(ShapeCommand, RefusesWhatDoesNotApply) {
+  test::TempFolder dir;
+  const std::string path = dir.file("p.stl");
+  Result r = run({"shape", "punch-square", "--radius", "0.1", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--radius does not apply to punch-square")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--tip-length")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path));
+
+  r = run({"shape", "punch-bionic", "--inclination-deg", "80", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--wheel-radius")) << r.err;
+
+  r = run({"shape", "cylinder", "--segments", "10", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "cylinder.segments = 10")) << r.err;
+
+  r = run({"shape", "sphere", "--out", path});
+  EXPECT_NE(r.code, 0);
+
+  ASSERT_EQ(run({"shape", "plate", "--out", path}).code, 0);
+  r = run({"shape", "plate", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "already exists; pass --overwrite")) << r.err;
+  EXPECT_EQ(run({"shape", "plate", "--divisions", "4", "--overwrite", "--out", path}).code, 0);
+  EXPECT_EQ(read_stl(path).triangles.size(), 4u * (16 + 8));
+}
+
+}  // namespace
+}  // namespace clod
