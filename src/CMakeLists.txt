@@ -29,8 +29,9 @@ add_library(clod_io STATIC
   io/vtk_writer.cpp
   io/run_writer.cpp
   io/checkpoint.cpp
+  io/mesh_builder.cpp
 )
-target_link_libraries(clod_io PUBLIC clod_engine yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(clod_io PUBLIC clod_engine clod_geometry yaml-cpp nlohmann_json::nlohmann_json)
 
 if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt)
   add_subdirectory(doe)

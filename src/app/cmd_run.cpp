@@ -59,6 +59,7 @@ nlohmann::json state_json(const Simulation& sim) {
           {"lost_particles", sim.lost_particles()},
           {"pair_contacts", sim.active_pair_contacts()},
           {"wall_contacts", sim.active_wall_contacts()},
+          {"mesh_contacts", sim.active_mesh_contacts()},
           {"contacts_per_particle", 2.0 * static_cast<double>(sim.active_pair_contacts()) / n},
           {"kinetic_energy", sim.kinetic_energy()},
           {"neighbor_pairs", sim.neighbors().pair_count()},
@@ -85,7 +86,8 @@ int run_scene(const RunOptions& o) {
     sim.restore_state(std::move(checkpoint.state));
   }
 
-  RunWriter writer(o.out, scene.resolved, {scene.output.particles_csv, scene.output.vtk},
+  RunWriter writer(o.out, scene.resolved,
+                   {scene.output.particles_csv, scene.output.vtk, scene.output.forces_csv},
                    built.material_names, o.overwrite);
   const long long total_steps = std::llround(built.end_time / built.time_step);
   if (sim.step_index() >= total_steps) {

@@ -23,7 +23,7 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
   check_output_folder(dir_, overwrite);
   std::filesystem::create_directories(dir_);
   if (overwrite) {
-    for (const char* stale : {"particles.csv", "particles.pvd", "run.json"}) {
+    for (const char* stale : {"particles.csv", "particles.pvd", "run.json", "forces.csv"}) {
       std::filesystem::remove(dir_ / stale);
     }
     std::filesystem::remove_all(dir_ / "particles");
@@ -39,6 +39,22 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
 }
 
 void RunWriter::write_frame(const Simulation& simulation) {
+  const auto& meshes = simulation.meshes();
+  if (options_.forces_csv && !meshes.empty()) {
+    if (!forces_.is_open()) {
+      forces_.open(dir_ / "forces.csv", std::ios::binary | std::ios::trunc);
+      if (!forces_) throw std::runtime_error((dir_ / "forces.csv").string() + ": cannot create");
+      forces_ << "time,mesh,fx,fy,fz,tx,ty,tz\n";
+      forces_.precision(10);
+    }
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      const Wrench w = simulation.mesh_wrench(m);
+      forces_ << simulation.time() << ',' << meshes[m].name << ',' << w.force.x << ',' << w.force.y
+              << ',' << w.force.z << ',' << w.torque.x << ',' << w.torque.y << ',' << w.torque.z
+              << '\n';
+    }
+    forces_.flush();
+  }
   if (options_.particles_csv) {
     write_particle_csv_frame(csv_, simulation.time(), simulation.particles(), material_names_);
     csv_.flush();
@@ -49,7 +65,12 @@ void RunWriter::write_frame(const Simulation& simulation) {
     char name[64];
     std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", frames_);
     write_file_atomically(dir_ / name, particles_vtu(simulation.particles()));
-    pvd_.push_back({simulation.time(), name});
+    pvd_.push_back({simulation.time(), name, 0});
+    if (!meshes.empty()) {
+      std::snprintf(name, sizeof name, "particles/meshes_%06zu.vtp", frames_);
+      write_file_atomically(dir_ / name, meshes_vtp(meshes));
+      pvd_.push_back({simulation.time(), name, 1});
+    }
     write_file_atomically(dir_ / "particles.pvd", pvd_collection(pvd_));
   }
   ++frames_;

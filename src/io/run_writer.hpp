@@ -16,6 +16,7 @@ namespace clod {
 struct RunWriterOptions {
   bool particles_csv = true;
   bool vtk = false;
+  bool forces_csv = true;  ///< only written when the scene has meshes
 };
 
 class RunWriter {
@@ -34,7 +35,7 @@ class RunWriter {
   std::filesystem::path dir_;
   RunWriterOptions options_;
   std::vector<std::string> material_names_;
-  std::ofstream csv_;
+  std::ofstream csv_, forces_;
   std::vector<PvdEntry> pvd_;
   std::size_t frames_ = 0;
 };

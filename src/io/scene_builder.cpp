@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/mesh_builder.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
 #include "particles/box_fill.hpp"
@@ -147,6 +148,18 @@ BuiltScene build_scene(const SceneSpec& scene) {
   // Every pair of materials that can meet needs interaction parameters.
   std::set<int> particle_materials, wall_materials;
   for (const ParticleSpec& p : particles) particle_materials.insert(p.material);
+  std::vector<MeshBody> meshes;
+  for (const MeshSpec& m : scene.meshes) {
+    MeshBody body;
+    body.name = m.name;
+    body.local = build_mesh(m);
+    body.material = index.find(m.material, m.where + ".material");
+    body.motion = m.motion;
+    body.reference_point_local = m.reference_point;
+    wall_materials.insert(body.material);
+    built.mesh_names.push_back(m.name);
+    meshes.push_back(std::move(body));
+  }
   std::vector<FactorySpec> factories;
   for (const FactorySceneSpec& f : scene.factories) {
     FactorySpec spec = f.spec;
@@ -227,6 +240,7 @@ BuiltScene build_scene(const SceneSpec& scene) {
     built.simulation->add_particle(p);
   }
   for (const FactorySpec& f : factories) built.simulation->add_factory(f);
+  for (MeshBody& m : meshes) built.simulation->add_mesh(std::move(m));
   return built;
 }
 

@@ -14,6 +14,7 @@ struct BuiltScene {
   std::unique_ptr<Simulation> simulation;
   std::vector<std::string> material_names;
   std::vector<std::string> wall_names;  ///< one per scene wall entry (group)
+  std::vector<std::string> mesh_names;  ///< one per scene mesh entry
   double rayleigh_time = 0.0;           ///< s, smallest over the particles
   double time_step = 0.0;               ///< s, as used
   double end_time = 0.0;                ///< s

@@ -1,3 +1,5 @@
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -278,6 +280,144 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
   return f;
 }
 
+PrescribedMotion parse_motion(const YamlReader& r, const std::string& scene_dir) {
+  PrescribedMotion m;
+  const std::string type = r.text("type");
+  m.start_time = r.non_negative("start_time", 0.0);
+  m.stop_time = r.non_negative("stop_time", 1e300);
+  if (type == "translation") {
+    r.allow_only({"type", "velocity", "start_time", "stop_time"});
+    m.kind = PrescribedMotion::Kind::kTranslation;
+    m.velocity = r.vec3("velocity");
+  } else if (type == "rotation") {
+    r.allow_only(
+        {"type", "axis", "pivot", "angular_speed", "rpm", "velocity", "start_time", "stop_time"});
+    m.kind = r.has("velocity") ? PrescribedMotion::Kind::kTranslationRotation
+                               : PrescribedMotion::Kind::kRotation;
+    m.axis = normalized_or_zero(r.vec3("axis"));
+    if (norm(m.axis) == 0.0) r.fail("axis", "must not be the zero vector");
+    m.pivot = r.vec3("pivot", {});
+    m.velocity = r.vec3("velocity", {});
+    if (r.has("rpm")) {
+      m.angular_speed = r.number("rpm") * 2.0 * M_PI / 60.0;
+    } else {
+      m.angular_speed = r.number("angular_speed");
+    }
+  } else if (type == "rolling") {
+    r.allow_only({"type", "velocity", "axle", "hub", "radius", "slip", "start_time", "stop_time"});
+    const Vec3 axle = r.vec3("axle", {0, 1, 0});
+    if (norm(axle) == 0.0) r.fail("axle", "must not be the zero vector");
+    const double stop = m.stop_time;
+    m = rolling_wheel(r.vec3("velocity"), axle, r.vec3("hub"), r.positive("radius"),
+                      r.number("slip", 0.0), m.start_time);
+    m.stop_time = stop;
+  } else if (type == "table") {
+    r.allow_only({"type", "rows", "csv"});
+    m.kind = PrescribedMotion::Kind::kTable;
+    // Rows: [t, x, y, z, axis_x, axis_y, axis_z, angle_deg] (orientation as axis and angle).
+    std::vector<std::vector<double>> rows;
+    if (r.has("rows")) {
+      const YamlReader list = r.child("rows");
+      list.expect_sequence();
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const YamlReader row = list.at(k);
+        if (!row.is_sequence() || (row.size() != 4 && row.size() != 8)) {
+          row.fail("expected [t, x, y, z] or [t, x, y, z, axis_x, axis_y, axis_z, angle_deg]");
+        }
+        std::vector<double> v;
+        for (std::size_t c = 0; c < row.size(); ++c) v.push_back(row.at(c).as_number());
+        rows.push_back(v);
+      }
+    } else {
+      const std::filesystem::path csv = r.text("csv");
+      const std::string path =
+          csv.is_absolute() ? csv.string() : (std::filesystem::path(scene_dir) / csv).string();
+      std::ifstream in(path);
+      if (!in) r.fail("csv", "cannot open " + path);
+      std::string line;
+      std::size_t number = 0;
+      while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0])))
+          continue;
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) {
+          try {
+            v.push_back(std::stod(cell));
+          } catch (const std::exception&) {
+            throw SceneError(path + ":" + std::to_string(number) + ": not a number: '" + cell +
+                             "'");
+          }
+        }
+        if (v.size() != 4 && v.size() != 8) {
+          throw SceneError(path + ":" + std::to_string(number) +
+                           ": expected t,x,y,z[,ax,ay,az,angle_deg]");
+        }
+        rows.push_back(v);
+      }
+    }
+    for (const auto& v : rows) {
+      MotionKeyframe k;
+      k.time = v[0];
+      k.position = {v[1], v[2], v[3]};
+      if (v.size() == 8)
+        k.orientation =
+            from_axis_angle(normalized_or_zero({v[4], v[5], v[6]}), v[7] * M_PI / 180.0);
+      if (!m.table.empty() && !(k.time > m.table.back().time))
+        r.fail("times must increase from row to row");
+      m.table.push_back(k);
+    }
+    if (m.table.size() < 2) r.fail("a table needs at least two rows");
+  } else {
+    r.fail("type", "unknown motion '" + type + "'; use translation, rotation, rolling or table");
+  }
+  return m;
+}
+
+MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& scene_dir) {
+  r.allow_only({"name", "stl", "scale", "shape", "material", "translate", "rotate",
+                "reference_point", "check", "motion"});
+  MeshSpec m;
+  m.where = where(r);
+  m.name = r.text("name", "mesh" + std::to_string(index));
+  if (r.has("stl") == r.has("shape")) r.fail("give either stl: FILE or shape: {kind: ...}");
+  if (r.has("stl")) {
+    const std::filesystem::path stl = r.text("stl");
+    m.stl_path =
+        stl.is_absolute() ? stl.string() : (std::filesystem::path(scene_dir) / stl).string();
+    if (!std::filesystem::exists(m.stl_path)) r.fail("stl", "file not found: " + m.stl_path);
+    m.scale = r.positive("scale", 1.0);
+  } else {
+    const YamlReader shape = r.child("shape");
+    shape.expect_map();
+    m.shape = shape.text("kind");
+    for (const auto& entry : shape.node()) {
+      const std::string key = entry.first.as<std::string>();
+      if (key == "kind") continue;
+      m.shape_params.emplace_back(
+          key, YamlReader(entry.second, shape.path() + "." + key, r.file()).as_number());
+    }
+  }
+  m.material = r.text("material");
+  m.translate = r.vec3("translate", {});
+  if (r.has("rotate")) {
+    const YamlReader rot = r.child("rotate");
+    rot.allow_only({"axis", "angle_deg", "about"});
+    m.rotate_axis = normalized_or_zero(rot.vec3("axis"));
+    if (norm(m.rotate_axis) == 0.0) rot.fail("axis", "must not be the zero vector");
+    m.rotate_angle = rot.number("angle_deg") * M_PI / 180.0;
+    m.rotate_about = rot.vec3("about", {});
+  }
+  m.reference_point = r.vec3("reference_point", {});
+  m.check = r.text("check", "auto");
+  if (m.check != "auto" && m.check != "closed" && m.check != "surface" && m.check != "none") {
+    r.fail("check", "use closed, surface, none or auto");
+  }
+  if (r.has("motion")) m.motion = parse_motion(r.child("motion"), scene_dir);
+  return m;
+}
+
 WallSpec parse_wall(const YamlReader& r) {
   WallSpec w;
   w.where = where(r);
@@ -327,8 +467,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   const std::string scene_dir = std::filesystem::path(file).parent_path().string();
 
   const YamlReader top(root, "", file);
-  top.allow_only({"simulation", "domain", "materials", "interactions", "walls", "particles",
-                  "factories", "output"});
+  top.allow_only({"simulation", "domain", "materials", "interactions", "walls", "meshes",
+                  "particles", "factories", "output"});
   scene.simulation = parse_simulation(top.child("simulation"));
   if (top.has("domain")) scene.domain = parse_domain(top.child("domain"));
 
@@ -386,6 +526,13 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
       scene.particles.push_back(parse_particle_source(r, scene_dir));
     }
   }
+  if (top.has("meshes")) {
+    const YamlReader meshes = top.child("meshes");
+    meshes.expect_sequence();
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      scene.meshes.push_back(parse_mesh(meshes.at(k), k, scene_dir));
+    }
+  }
   if (top.has("factories")) {
     const YamlReader factories = top.child("factories");
     factories.expect_sequence();
@@ -399,11 +546,12 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
 
   if (top.has("output")) {
     const YamlReader out = top.child("output");
-    out.allow_only({"interval", "particles_csv", "vtk", "checkpoint_interval"});
+    out.allow_only({"interval", "particles_csv", "vtk", "checkpoint_interval", "forces_csv"});
     scene.output.interval = out.non_negative("interval", 0.0);
     scene.output.particles_csv = out.boolean("particles_csv", true);
     scene.output.vtk = out.boolean("vtk", false);
     scene.output.checkpoint_interval = out.non_negative("checkpoint_interval", 0.0);
+    scene.output.forces_csv = out.boolean("forces_csv", true);
   }
   return scene;
 }

@@ -8,6 +8,7 @@
 
 #include "contact/material_table.hpp"
 #include "math/vec3.hpp"
+#include "motion/prescribed_motion.hpp"
 #include "neighbor/domain.hpp"
 #include "particles/factory.hpp"
 #include "particles/size_distribution.hpp"
@@ -30,7 +31,7 @@ struct SimulationSpec {
   double end_time = 0.0;               ///< s
   Vec3 gravity{0.0, 0.0, -9.81};       ///< m/s^2
   std::uint64_t seed = 1;              ///< random generators (particle boxes)
-  double skin = 0.0;                   ///< m; 0 = 10 % of the smallest radius
+  double skin = 0.0;                   ///< m; 0 = 20 % of the smallest radius
   int sort_every = 20;                 ///< spatial sort every this many neighbour rebuilds
   std::optional<StopSpec> stop;        ///< settle criterion; empty = run to end_time
 };
@@ -68,6 +69,24 @@ struct ParticleSourceSpec {
   std::optional<std::uint64_t> seed;
 };
 
+/// A tool: where its triangles come from, how it is placed, and how it moves.
+struct MeshSpec {
+  std::string name;
+  std::string stl_path;  ///< resolved against the scene folder; empty for a shape
+  double scale = 1.0;    ///< STL coordinates x scale = metres
+  std::string shape;     ///< plate, box, cylinder, funnel, punch-square, punch-cone, punch-bionic
+  std::vector<std::pair<std::string, double>> shape_params;  ///< dimensions in m, counts
+  std::string material;
+  Vec3 translate;  ///< applied after rotate (m)
+  Vec3 rotate_axis{0, 0, 1};
+  double rotate_angle = 0.0;  ///< rad, about rotate_about
+  Vec3 rotate_about;
+  Vec3 reference_point;        ///< torques in forces.csv are about this point (m, at t = 0)
+  std::string check = "auto";  ///< closed, surface, none; auto: surface for open shapes
+  PrescribedMotion motion;
+  std::string where;
+};
+
 struct FactorySceneSpec {
   FactorySpec spec;      ///< material index and density filled in by the builder
   std::string material;  ///< material name
@@ -79,6 +98,7 @@ struct OutputSpec {
   bool particles_csv = true;         ///< DIR/particles.csv
   bool vtk = false;                  ///< DIR/particles/*.vtu + particles.pvd
   double checkpoint_interval = 0.0;  ///< s between DIR/checkpoint/latest.ckpt; 0 = final only
+  bool forces_csv = true;            ///< DIR/forces.csv: wrench on every mesh at every frame
 };
 
 struct SceneSpec {
@@ -91,6 +111,7 @@ struct SceneSpec {
   std::vector<WallSpec> walls;
   std::vector<ParticleSourceSpec> particles;
   std::vector<FactorySceneSpec> factories;
+  std::vector<MeshSpec> meshes;
   OutputSpec output;
 };
 

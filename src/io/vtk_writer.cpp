@@ -73,12 +73,51 @@ std::string particles_vtu(const Particles& p) {
   return out;
 }
 
+std::string meshes_vtp(const std::vector<MeshBody>& meshes) {
+  std::vector<double> points;
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::int32_t> mesh_index;
+  std::int64_t base = 0;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    if (!meshes[m].write_vtk) continue;
+    for (const Vec3& v : meshes[m].world) points.insert(points.end(), {v.x, v.y, v.z});
+    for (const TriangleIndices& t : meshes[m].local.triangles) {
+      for (std::uint32_t c : t) connectivity.push_back(base + c);
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+      mesh_index.push_back(static_cast<std::int32_t>(m));
+    }
+    base += static_cast<std::int64_t>(meshes[m].world.size());
+  }
+  AppendedData data;
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
+         "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PolyData>\n<Piece NumberOfPoints=\""
+      << points.size() / 3 << "\" NumberOfPolys=\"" << offsets.size() << "\">\n";
+  auto array = [&](const char* type, const char* name, int components, std::uint64_t offset) {
+    xml << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
+        << components << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+  };
+  xml << "<CellData Scalars=\"mesh\">\n";
+  array("Int32", "mesh", 1, data.add(mesh_index.data(), mesh_index.size()));
+  xml << "</CellData>\n<Points>\n";
+  array("Float64", "position", 3, data.add(points.data(), points.size()));
+  xml << "</Points>\n<Polys>\n";
+  array("Int64", "connectivity", 1, data.add(connectivity.data(), connectivity.size()));
+  array("Int64", "offsets", 1, data.add(offsets.data(), offsets.size()));
+  xml << "</Polys>\n</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
+  std::string out = xml.str();
+  out += data.bytes();
+  out += "\n</AppendedData>\n</VTKFile>\n";
+  return out;
+}
+
 std::string pvd_collection(const std::vector<PvdEntry>& entries) {
   std::ostringstream xml;
   xml.precision(17);
   xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (const PvdEntry& e : entries) {
-    xml << "<DataSet timestep=\"" << e.time << "\" part=\"0\" file=\"" << e.file << "\"/>\n";
+    xml << "<DataSet timestep=\"" << e.time << "\" part=\"" << e.part << "\" file=\"" << e.file
+        << "\"/>\n";
   }
   xml << "</Collection>\n</VTKFile>\n";
   return xml.str();

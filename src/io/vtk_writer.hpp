@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_body.hpp"
 #include "particles/particles.hpp"
 
 namespace clod {
@@ -12,9 +13,13 @@ namespace clod {
 /// angular_velocity, force).
 std::string particles_vtu(const Particles& particles);
 
+/// The bytes of one .vtp frame holding every mesh at its present pose (cell data: mesh index).
+std::string meshes_vtp(const std::vector<MeshBody>& meshes);
+
 struct PvdEntry {
   double time = 0.0;
   std::string file;  ///< relative to the .pvd
+  int part = 0;      ///< 0 particles, 1 meshes
 };
 std::string pvd_collection(const std::vector<PvdEntry>& entries);
 

@@ -46,39 +46,49 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   const double reach = r_max + extra_range;
   const double cell = std::max(2.0 * reach, 1e-9);
 
-  // Bin every triangle into the cells its box, grown by the largest reach, overlaps.
-  std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> grid;
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const MeshBody& body = meshes[m];
-    for (std::size_t t = 0; t < body.local.triangles.size(); ++t) {
-      const TriangleIndices& tri = body.local.triangles[t];
-      Vec3 lo = body.world[tri[0]], hi = lo;
-      for (int c = 1; c < 3; ++c) {
-        const Vec3& v = body.world[tri[static_cast<std::size_t>(c)]];
-        for (int a = 0; a < 3; ++a) {
-          lo[a] = std::min(lo[a], v[a]);
-          hi[a] = std::max(hi[a], v[a]);
+  // Bin every triangle into the cells its box, grown by the largest reach, overlaps. The grid
+  // is reused while no mesh moves and the particles' reach has not grown.
+  bool any_moves = false;
+  for (const MeshBody& body : meshes) any_moves = any_moves || body.moves();
+  if (any_moves || !grid_valid_ || cell > grid_cell_) {
+    grid_.clear();
+    grid_cell_ = cell;
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      const MeshBody& body = meshes[m];
+      for (std::size_t t = 0; t < body.local.triangles.size(); ++t) {
+        const TriangleIndices& tri = body.local.triangles[t];
+        Vec3 lo = body.world[tri[0]], hi = lo;
+        for (int c = 1; c < 3; ++c) {
+          const Vec3& v = body.world[tri[static_cast<std::size_t>(c)]];
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], v[a]);
+            hi[a] = std::max(hi[a], v[a]);
+          }
         }
+        const double grow = 0.5 * cell;
+        std::int64_t c0[3], c1[3];
+        for (int a = 0; a < 3; ++a) {
+          c0[a] = static_cast<std::int64_t>(std::floor((lo[a] - grow) / cell));
+          c1[a] = static_cast<std::int64_t>(std::floor((hi[a] + grow) / cell));
+        }
+        for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
+          for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
+            for (std::int64_t x = c0[0]; x <= c1[0]; ++x)
+              grid_[cell_key(x, y, z)].push_back((static_cast<std::uint64_t>(m) << 32) | t);
       }
-      std::int64_t c0[3], c1[3];
-      for (int a = 0; a < 3; ++a) {
-        c0[a] = static_cast<std::int64_t>(std::floor((lo[a] - reach) / cell));
-        c1[a] = static_cast<std::int64_t>(std::floor((hi[a] + reach) / cell));
-      }
-      for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
-        for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-          for (std::int64_t x = c0[0]; x <= c1[0]; ++x)
-            grid[cell_key(x, y, z)].push_back((static_cast<std::uint64_t>(m) << 32) | t);
     }
+    grid_valid_ = !any_moves;
   }
+  const double grid_cell = grid_cell_;
+  const auto& grid = grid_;
 
   // Each particle's candidates: the triangles of its cell within its own reach.
   std::vector<std::uint32_t> offsets(n + 1, 0), cand_mesh, cand_tri;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
-    const auto it = grid.find(cell_key(static_cast<std::int64_t>(std::floor(x.x / cell)),
-                                       static_cast<std::int64_t>(std::floor(x.y / cell)),
-                                       static_cast<std::int64_t>(std::floor(x.z / cell))));
+    const auto it = grid.find(cell_key(static_cast<std::int64_t>(std::floor(x.x / grid_cell)),
+                                       static_cast<std::int64_t>(std::floor(x.y / grid_cell)),
+                                       static_cast<std::int64_t>(std::floor(x.z / grid_cell))));
     if (it != grid.end()) {
       const double r = p.radius[i] + extra_range;
       for (std::uint64_t code : it->second) {

@@ -18,6 +18,7 @@
 // degrees), so a sphere rolling from one triangle to the next keeps its tangential spring.
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "contact/contact_history.hpp"
@@ -75,6 +76,10 @@ class MeshContacts {
   std::vector<std::int32_t> slot_base_;  // per particle: first of its kSlots slots, or -1
   std::vector<MeshContactSlot> slots_;
   std::vector<std::vector<Vec3>> world_at_build_;
+  // The triangle grid, kept while no mesh moves (static funnels, bins).
+  std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> grid_;
+  double grid_cell_ = 0.0;
+  bool grid_valid_ = false;
 };
 
 }  // namespace clod

@@ -40,7 +40,7 @@ void Simulation::initialize() {
   double r_min = INFINITY;
   for (double r : particles_.radius) r_min = std::min(r_min, r);
   for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
-  skin_ = settings_.skin > 0.0 ? settings_.skin : (std::isfinite(r_min) ? 0.1 * r_min : 1e-4);
+  skin_ = settings_.skin > 0.0 ? settings_.skin : (std::isfinite(r_min) ? 0.2 * r_min : 1e-4);
   initialized_ = true;
   if (!factories_.empty()) insert_due_particles();
   rebuild();

@@ -45,7 +45,7 @@ struct Wrench {
 struct SimulationSettings {
   double time_step = 1e-6;    ///< s
   Vec3 gravity{0, 0, -9.81};  ///< m/s^2
-  double skin = 0.0;          ///< neighbour skin (m); 0 = 10 % of the smallest radius
+  double skin = 0.0;          ///< neighbour skin (m); 0 = 20 % of the smallest radius
   int sort_every = 20;        ///< spatially sort particles every this many rebuilds
 };
 

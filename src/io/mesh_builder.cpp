@@ -1,0 +1,146 @@
+#include "io/mesh_builder.hpp"
+
+#include <map>
+#include <set>
+
+#include "geometry/shapes.hpp"
+#include "geometry/stl.hpp"
+#include "io/scene_error.hpp"
+
+namespace clod {
+
+namespace {
+
+class ShapeParams {
+ public:
+  explicit ShapeParams(const MeshSpec& spec) : spec_(spec) {
+    for (const auto& [key, value] : spec.shape_params) values_[key] = value;
+  }
+  double get(const char* key, double fallback) {
+    used_.insert(key);
+    const auto it = values_.find(key);
+    return it == values_.end() ? fallback : it->second;
+  }
+  int count(const char* key, int fallback) { return static_cast<int>(get(key, fallback)); }
+  void finish() const {
+    for (const auto& [key, value] : values_) {
+      if (!used_.count(key)) {
+        std::string known;
+        for (const auto& u : used_) known += " " + u;
+        throw SceneError(spec_.where + ".shape." + key + ": not a parameter of shape '" +
+                         spec_.shape + "'; it takes:" + known);
+      }
+    }
+  }
+
+ private:
+  const MeshSpec& spec_;
+  std::map<std::string, double> values_;
+  std::set<std::string> used_;
+};
+
+TriangleMesh generated(const MeshSpec& spec, bool& open_surface) {
+  ShapeParams p(spec);
+  TriangleMesh mesh;
+  open_surface = false;
+  auto punch_size = [&](PunchDimensions d) {
+    d.length = p.get("length", d.length);
+    d.width = p.get("width", d.width);
+    d.thickness = p.get("thickness", d.thickness);
+    return d;
+  };
+  if (spec.shape == "plate") {
+    PlateParams q;
+    q.length = p.get("length", q.length);
+    q.width = p.get("width", q.width);
+    q.thickness = p.get("thickness", q.thickness);
+    q.divisions_length = p.count("divisions_length", q.divisions_length);
+    q.divisions_width = p.count("divisions_width", q.divisions_width);
+    mesh = make_plate(q);
+  } else if (spec.shape == "box") {
+    OpenBoxParams q;
+    q.length = p.get("length", q.length);
+    q.width = p.get("width", q.width);
+    q.height = p.get("height", q.height);
+    q.wall_thickness = p.get("wall_thickness", q.wall_thickness);
+    open_surface = q.wall_thickness == 0.0;
+    mesh = make_open_box(q);
+  } else if (spec.shape == "cylinder") {
+    CylinderParams q;
+    q.radius = p.get("radius", q.radius);
+    q.height = p.get("height", q.height);
+    q.segments = p.count("segments", q.segments);
+    mesh = make_cylinder(q);
+  } else if (spec.shape == "funnel") {
+    FunnelParams q;
+    q.top_diameter = p.get("top_diameter", q.top_diameter);
+    q.bottom_diameter = p.get("bottom_diameter", q.bottom_diameter);
+    q.height = p.get("height", q.height);
+    q.segments = p.count("segments", q.segments);
+    q.rings = p.count("rings", q.rings);
+    open_surface = true;
+    mesh = make_funnel(q);
+  } else if (spec.shape == "punch-square") {
+    SquarePunchParams q;
+    q.size = punch_size(q.size);
+    q.tip_length = p.get("tip_length", q.tip_length);
+    mesh = make_square_punch(q);
+  } else if (spec.shape == "punch-cone") {
+    ConePunchParams q;
+    q.size = punch_size(q.size);
+    q.tip_length = p.get("tip_length", q.size.length);
+    q.segments = p.count("segments", q.segments);
+    mesh = make_cone_punch(q);
+  } else if (spec.shape == "punch-bionic") {
+    BionicPunchParams q;
+    q.size = punch_size(q.size);
+    q.tip_thickness = p.get("tip_thickness", q.size.thickness);
+    q.stations = p.count("stations", q.stations);
+    mesh = make_bionic_punch(q);
+  } else {
+    throw SceneError(
+        spec.where + ".shape.kind: unknown shape '" + spec.shape +
+        "'; use plate, box, cylinder, funnel, punch-square, punch-cone or punch-bionic");
+  }
+  p.finish();
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh build_mesh(const MeshSpec& spec) {
+  TriangleMesh mesh;
+  bool open_surface = false;
+  try {
+    if (!spec.stl_path.empty()) {
+      StlReadOptions options;
+      options.scale = spec.scale;
+      mesh = read_stl(spec.stl_path, options);
+    } else {
+      mesh = generated(spec, open_surface);
+    }
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw SceneError(spec.where + ": " + e.what());
+  }
+  if (spec.rotate_angle != 0.0)
+    rotate(mesh, spec.rotate_axis, spec.rotate_angle, spec.rotate_about);
+  translate(mesh, spec.translate);
+  const std::string check =
+      spec.check == "auto" ? (open_surface ? "surface" : "closed") : spec.check;
+  if (check != "none") {
+    const MeshCheck result =
+        check == "closed" ? check_closed_and_oriented(mesh) : check_oriented_surface(mesh);
+    if (!result.ok) {
+      throw SceneError(
+          spec.where + ": the mesh is not a valid " +
+          (check == "closed" ? std::string("closed solid") : std::string("oriented surface")) +
+          ": " + result.message +
+          (check == "closed" ? " (an open surface such as a funnel takes check: surface)" : ""));
+    }
+  }
+  return mesh;
+}
+
+}  // namespace clod
