@@ -28,6 +28,10 @@ clod_test(validation_tests
 )
 clod_test(particles_tests
   particles/factory_test.cpp
+  particles/size_distribution_test.cpp
+)
+clod_test(motion_tests
+  motion/prescribed_motion_test.cpp
 )
 clod_test(neighbor_tests
   neighbor/neighbor_list_test.cpp

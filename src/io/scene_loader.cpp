@@ -139,8 +139,31 @@ SizeDistribution parse_size(const YamlReader& parent) {
     if (!(s.radius > 0.0)) r.fail("must be positive, got " + r.node().Scalar());
     return s;
   }
-  r.allow_only({"distribution", "min", "max", "mean", "std", "nominal"});
+  r.allow_only({"distribution", "min", "max", "mean", "std", "nominal", "basis", "classes"});
   const std::string kind = r.text("distribution");
+  if (kind == "sieve") {
+    s.kind = SizeDistribution::Kind::kSieve;
+    const std::string basis = r.text("basis", "mass");
+    if (basis != "mass" && basis != "number") r.fail("basis", "use mass or number");
+    s.sieve_by_mass = basis == "mass";
+    const YamlReader classes = r.child("classes");
+    classes.expect_sequence();
+    double total = 0.0;
+    for (std::size_t k = 0; k < classes.size(); ++k) {
+      const YamlReader c = classes.at(k);
+      c.allow_only({"min_diameter", "max_diameter", "fraction"});
+      SizeDistribution::SieveClass sc;
+      sc.min = 0.5 * c.positive("min_diameter");
+      sc.max = 0.5 * c.positive("max_diameter");
+      sc.fraction = c.non_negative("fraction", 0.0);
+      if (sc.max < sc.min) c.fail("max_diameter", "must not be below min_diameter");
+      total += sc.fraction;
+      s.sieve.push_back(sc);
+    }
+    if (s.sieve.empty() || !(total > 0.0))
+      classes.fail("give at least one class with a positive fraction");
+    return s;
+  }
   if (kind == "uniform") {
     s.kind = SizeDistribution::Kind::kUniformRadius;
     s.min = r.positive("min");
@@ -158,8 +181,8 @@ SizeDistribution parse_size(const YamlReader& parent) {
     s.min = r.positive("min", s.mean * 0.5);
     s.max = r.positive("max", s.mean * 1.5);
   } else {
-    r.fail("distribution",
-           "unknown distribution '" + kind + "'; use uniform, volume_factor, normal or lognormal");
+    r.fail("distribution", "unknown distribution '" + kind +
+                               "'; use uniform, volume_factor, normal, lognormal or sieve");
   }
   if (s.max < s.min) r.fail("max", "must not be below min");
   return s;

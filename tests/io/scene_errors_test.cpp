@@ -127,6 +127,27 @@ TEST(SceneErrors, BoxThatCannotHoldItsParticles) {
   EXPECT_NE(e.find("could place only"), std::string::npos) << e;
 }
 
+TEST(SceneErrors, MissingStlAndBadShapeParameterAreNamed) {
+  const std::string with_mesh =
+      kGood + "meshes:\n  - {name: tool, stl: missing_tool.stl, material: glass}\n";
+  const std::string e = error_of(with_mesh);
+  EXPECT_NE(e.find("meshes[0].stl"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing_tool.stl"), std::string::npos) << e;
+  const std::string bad_param =
+      kGood + "meshes:\n  - {name: tool, shape: {kind: plate, lenght: 0.1}, material: glass}\n";
+  const std::string e2 = error_of(bad_param);
+  EXPECT_NE(e2.find("lenght"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("length"), std::string::npos) << e2;
+}
+
+TEST(SceneErrors, OpenMeshDeclaredClosedIsRefused) {
+  const std::string funnel =
+      kGood + "meshes:\n  - {name: f, shape: {kind: funnel}, material: glass, check: closed}\n";
+  const std::string e = error_of(funnel);
+  EXPECT_NE(e.find("meshes[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("closed solid"), std::string::npos) << e;
+}
+
 TEST(SceneErrors, YamlSyntaxErrorHasALine) {
   const std::string e = error_of(replace(kGood, "gravity: [0, 0, 0]}", "gravity: [0, 0, 0]"));
   EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;

@@ -18,7 +18,7 @@ FactorySpec disc_pour() {
   f.centre = {0, 0, 0.05};
   f.disc_radius = 0.01;
   f.density = 2600.0;
-  f.size = {SizeDistribution::Kind::kVolumeFactor, 1e-3, 0.8, 1.2};
+  f.size = SizeDistribution::volume_factor(1e-3, 0.8, 1.2);
   f.velocity = {0, 0, -0.5};
   f.seed = 9;
   return f;

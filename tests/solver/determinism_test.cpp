@@ -29,7 +29,7 @@ std::unique_ptr<Simulation> falling_bed() {
   fill.min = {0, 0, 0};
   fill.max = {0.03, 0.03, 0.06};
   fill.count = 4000;
-  fill.size = {SizeDistribution::Kind::kUniformRadius, 0, 0.8e-3, 1.2e-3};
+  fill.size = SizeDistribution::uniform(0.8e-3, 1.2e-3);
   fill.seed = 5;
   const BoxFillResult placed = fill_box(fill, {}, {});
   for (std::size_t k = 0; k < placed.centres.size(); ++k) {
