@@ -163,6 +163,16 @@ BuiltScene build_scene(const SceneSpec& scene) {
   std::vector<FactorySpec> factories;
   for (const FactorySceneSpec& f : scene.factories) {
     FactorySpec spec = f.spec;
+    if (scene.domain.bounded) {
+      const bool disc = spec.region == FactorySpec::Region::kDisc;
+      const Vec3 lo = disc ? spec.centre - Vec3{spec.disc_radius, spec.disc_radius, 0} : spec.min;
+      const Vec3 hi = disc ? spec.centre + Vec3{spec.disc_radius, spec.disc_radius, 0} : spec.max;
+      if (scene.domain.outside(lo) || scene.domain.outside(hi)) {
+        throw SceneError(f.where +
+                         ".region: the region reaches outside domain.min/max; move it or "
+                         "enlarge the domain");
+      }
+    }
     spec.material = index.find(f.material, f.where + ".material");
     spec.density = table.material(spec.material).density;
     particle_materials.insert(spec.material);

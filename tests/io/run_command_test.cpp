@@ -145,11 +145,87 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   const auto resumed = last_frame(dir / "second" / "particles.csv");
   ASSERT_EQ(whole.size(), 1500u);
   EXPECT_EQ(whole, resumed);
+  // A checkpoint of another format version is refused (byte 8 holds the format number).
+  {
+    std::fstream f(dir / "first" / "checkpoint" / "final.ckpt",
+                   std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(8);
+    const std::uint32_t other = 99;
+    f.write(reinterpret_cast<const char*>(&other), sizeof other);
+  }
+  EXPECT_EQ(run(scene + " --out " + (dir / "fourth").string() + " --restart " +
+                (dir / "first" / "checkpoint" / "final.ckpt").string()),
+            3);
+  EXPECT_FALSE(fs::exists(dir / "fourth" / "run.json"));
   // A damaged checkpoint is refused with a clear error, nothing is run.
   std::ofstream(dir / "bad.ckpt") << "CLODCKPT garbage";
   EXPECT_EQ(run(scene + " --out " + (dir / "third").string() + " --restart " +
                 (dir / "bad.ckpt").string()),
             3);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(RunCommand, BedThenToolWorkflow) {
+  // A small bed settled by one run is the starting state of the next, where a square punch
+  // moves down into it: forces.csv records the soil's resistance, rising as the punch goes in.
+  const fs::path dir = scratch("workflow");
+  fs::create_directories(dir);
+  const std::string common = R"(materials:
+  soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
+  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}
+interactions:
+  - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.14}
+  - {materials: [soil, steel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.14}
+walls:
+  - {type: box, min: [0, 0, 0], max: [0.05, 0.05, 0.1], material: steel}
+)";
+  std::ofstream(dir / "bed.yaml")
+      << "simulation: {time_step: auto, end_time: 1.5, seed: 5, stop: "
+         "{kinetic_energy_per_particle: 1.0e-9, after: 0.3}}\n"
+      << common
+      << "factories:\n  - {region: {box: {min: [0, 0, 0], max: [0.05, 0.05, 0.03]}}, material: "
+         "soil, count: 2500, radius: {distribution: volume_factor, nominal: 1.0e-3, min: 0.8, max: "
+         "1.2}, tag: 1}\n"
+         "output: {interval: 0.5}\n";
+  ASSERT_EQ(run((dir / "bed.yaml").string() + " --out " + (dir / "bed").string()), 0);
+  const nlohmann::json bed = nlohmann::json::parse(read(dir / "bed" / "run.json"));
+  EXPECT_EQ(bed["stop_reason"], "settled");
+  EXPECT_EQ(bed["final"]["particle_count"], 2500);
+
+  std::ofstream(dir / "punch.yaml")
+      << "simulation: {time_step: auto, end_time: 0.12}\n"
+      << common
+      << "meshes:\n  - name: punch\n    shape: {kind: punch-square, length: 0.03, width: 0.012, "
+         "thickness: 0.012, tip_length: 0.01}\n"
+         "    translate: [0.025, 0.025, 0.045]\n    material: steel\n"
+         "    motion: {type: translation, velocity: [0, 0, -0.15]}\n"
+         "particles:\n  - {csv: bed/particles.csv}\n"
+         "output: {interval: 0.02, particles_csv: false}\n";
+  ASSERT_EQ(run((dir / "punch.yaml").string() + " --out " + (dir / "punch").string()), 0);
+  std::ifstream forces(dir / "punch" / "forces.csv");
+  std::string line;
+  std::getline(forces, line);
+  EXPECT_EQ(line, "time,mesh,fx,fy,fz,tx,ty,tz");
+  std::vector<double> fz;
+  while (std::getline(forces, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u);
+    EXPECT_EQ(cells[1], "punch");
+    fz.push_back(std::stod(cells[4]));
+  }
+  ASSERT_EQ(fz.size(), 7u);  // t = 0, 0.02, ..., 0.12
+  EXPECT_EQ(fz.front(), 0.0) << "the punch starts above the bed";
+  EXPECT_GT(fz.back(), 0.01) << "the soil pushes the punch up once it is in (N)";
+  EXPECT_GT(fz.back(), fz[fz.size() - 2]) << "deeper, harder";
   fs::remove_all(dir);
 }
 

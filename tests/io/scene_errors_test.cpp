@@ -148,6 +148,16 @@ TEST(SceneErrors, OpenMeshDeclaredClosedIsRefused) {
   EXPECT_NE(e.find("closed solid"), std::string::npos) << e;
 }
 
+TEST(SceneErrors, FactoryRegionOutsideTheDomain) {
+  const std::string text = kGood +
+                           "domain: {min: [-0.1, -0.1, -0.1], max: [0.1, 0.1, 0.1]}\n"
+                           "factories:\n  - {region: {box: {min: [0, 0, 0], max: [0.05, 0.05, "
+                           "0.3]}}, material: glass, count: 5, radius: 0.001}\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("factories[0].region"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside domain"), std::string::npos) << e;
+}
+
 TEST(SceneErrors, YamlSyntaxErrorHasALine) {
   const std::string e = error_of(replace(kGood, "gravity: [0, 0, 0]}", "gravity: [0, 0, 0]"));
   EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
