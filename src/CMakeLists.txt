@@ -37,12 +37,15 @@ if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt)
   add_subdirectory(doe)
 endif()
 
+add_subdirectory(analysis)
+
 add_library(clod_app STATIC
+  app/cmd_repose.cpp
   app/cmd_run.cpp
   app/cmd_shape.cpp
   app/progress.cpp
 )
-target_link_libraries(clod_app PUBLIC clod_io clod_geometry CLI11::CLI11)
+target_link_libraries(clod_app PUBLIC clod_io clod_geometry clod_analysis CLI11::CLI11)
 if(TARGET clod_doe AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/cmd_doe.cpp)
   target_sources(clod_app PRIVATE app/cmd_doe.cpp)
   target_link_libraries(clod_app PUBLIC clod_doe)

@@ -48,6 +48,7 @@ clod_test(io_tests
 add_dependencies(io_tests clod)
 
 add_subdirectory(geometry)
+add_subdirectory(analysis)
 
 if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt AND TARGET clod_doe)
   add_subdirectory(doe)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Picture of an angle-of-repose measurement, as written by `clod repose --plot FILE.png`.
 
-    plot_repose.py PROFILES.json OUT.png
+    plot_repose.py PROFILES.json OUT.png [--dpi N]
 
 PROFILES.json is the object `clod repose` prints with --json plus the particles ("particles":
 the pile, "ignored": those left out) and each direction's surface profile
@@ -16,9 +16,9 @@ profiles are overlaid in one panel and the angles are plotted against the azimut
 
 Needs matplotlib and numpy (Debian: python3-matplotlib, python3-numpy).
 """
+import argparse
 import json
 import math
-import sys
 
 import matplotlib
 
@@ -42,7 +42,7 @@ def circles(ax, x, y, r, **style):
     return coll
 
 
-def fitted_line(d, height, sign=1.0):
+def fitted_line(d, sign=1.0):
     """Solid over the fitted radii, dashed from the axis to the plate."""
     r_toe = d["intercept"] / -d["slope"] if d["slope"] < 0 else d["r_max"]
     full = np.array([0.0, r_toe])
@@ -79,14 +79,14 @@ def side_view(ax, data, colors):
     n = len(dirs)
     pairs = [(0, 1.0)] + ([(n // 2, -1.0)] if n % 2 == 0 else [])
     for k, sign in pairs:
-        fx, fy, sx, sy = fitted_line(dirs[k], data["pile_height"], sign)
+        fx, fy, sx, sy = fitted_line(dirs[k], sign)
         ax.plot(fx, fy, "--", color=colors[k], lw=1)
         ax.plot(sx, sy, "-", color=colors[k], lw=2.5,
                 label=f"direction {k + 1} ({dirs[k]['azimuth']:.0f}°): {dirs[k]['angle']:.2f}°")
     ax.axhline(0, color="k", lw=1)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    ax.set_xlabel(f"distance from the axis along direction 1 [mm]")
+    ax.set_xlabel("distance from the axis along direction 1 [mm]")
     ax.set_ylabel("height above the plate [mm]")
     ax.set_title("side view of the pile (ignored particles in red)")
     ax.legend(loc="upper right", fontsize=8)
@@ -128,7 +128,7 @@ def direction_panel(ax, data, k, color):
     pr, ph, used = np.asarray(prof["r"]) * MM, np.asarray(prof["h"]) * MM, np.asarray(prof["used"])
     ax.plot(pr[~used], ph[~used], "o", ms=3, color="k", label="profile (highest top per bin)")
     ax.plot(pr[used], ph[used], "o", ms=4, color=color, label="points fitted")
-    fx, fy, sx, sy = fitted_line(d, data["pile_height"])
+    fx, fy, sx, sy = fitted_line(d)
     ax.plot(fx, fy, "--", color=color, lw=1)
     ax.plot(sx, sy, "-", color=color, lw=2)
     lo, hi = data["fit_range"]
@@ -148,7 +148,7 @@ def overlay_panels(ax_profiles, ax_angles, data, colors):
         prof = d["profile"]
         ax_profiles.plot(np.asarray(prof["r"]) * MM, np.asarray(prof["h"]) * MM, ".", ms=2,
                          color=colors[k])
-        _, _, sx, sy = fitted_line(d, data["pile_height"])
+        _, _, sx, sy = fitted_line(d)
         ax_profiles.plot(sx, sy, "-", color=colors[k], lw=1)
     ax_profiles.set_aspect("equal")
     ax_profiles.set_xlabel("r [mm]")
@@ -164,10 +164,13 @@ def overlay_panels(ax_profiles, ax_angles, data, colors):
     ax_angles.legend()
 
 
-def main(argv):
-    if len(argv) != 3:
-        sys.exit("usage: plot_repose.py PROFILES.json OUT.png")
-    with open(argv[1]) as f:
+def main():
+    parser = argparse.ArgumentParser(description="Picture of a `clod repose` measurement.")
+    parser.add_argument("profiles", help="JSON written by clod repose --plot")
+    parser.add_argument("png", help="picture to write")
+    parser.add_argument("--dpi", type=int, default=110, help="resolution (default 110)")
+    args = parser.parse_args()
+    with open(args.profiles) as f:
         data = json.load(f)
     n = len(data["per_direction"])
     cmap = plt.get_cmap("tab10" if n <= 10 else "hsv")
@@ -186,10 +189,10 @@ def main(argv):
                  f"({n} directions; fit between {100 * data['fit_range'][0]:.0f} % and "
                  f"{100 * data['fit_range'][1]:.0f} % of the height "
                  f"{data['pile_height'] * MM:.1f} mm)\n{data['source']}, t = {data['time']:g} s",
-                 fontsize=12)
+                 fontsize=12, multialignment="center")
     fig.tight_layout()
-    fig.savefig(argv[2], dpi=110)
+    fig.savefig(args.png, dpi=args.dpi)
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    main()

@@ -3,11 +3,9 @@
 #include "analysis/repose_angle.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -63,20 +61,21 @@ void check_options(const ReposeOptions& o) {
                       ": measure in at least 4 azimuthal directions (the study uses 4)");
   }
   if (!(o.fit_low >= 0.0 && o.fit_high <= 1.0 && o.fit_high - o.fit_low >= 0.1)) {
-    throw ReposeError(format(
-        "fit range %g..%g: give fractions of the pile height with 0 <= low, high <= 1 and "
-        "high - low >= 0.1 (default 0.2..0.8)",
-        o.fit_low, o.fit_high));
+    throw ReposeError(
+        format("fit range %g..%g: give fractions of the pile height with 0 <= low, high <= 1 and "
+               "high - low >= 0.1 (default 0.2..0.8)",
+               o.fit_low, o.fit_high));
   }
+  if (o.min_fit_points < 3) throw ReposeError("min_fit_points: a line fit needs at least 3");
   if (!(o.apex_fraction > 0.0 && o.apex_fraction <= 1.0)) {
     throw ReposeError(format("apex fraction %g: must be in (0, 1]", o.apex_fraction));
   }
   for (const double v : {o.bin_width, o.strip_half_width, o.link_gap}) {
     if (!(v >= 0.0 && std::isfinite(v))) {
-      throw ReposeError(format(
-          "bin width, strip half-width and link gap must be finite and >= 0 (0 = default), "
-          "got %g",
-          v));
+      throw ReposeError(
+          format("bin width, strip half-width and link gap must be finite and >= 0 (0 = default), "
+                 "got %g",
+                 v));
     }
   }
   if (!std::isfinite(o.first_azimuth_deg) || (o.plate_z && !std::isfinite(*o.plate_z)) ||
@@ -127,7 +126,9 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-// Step 4-5: the cut through the axis along (c, s) and its highest particle top per radial bin.
+// Steps 4-5: the cut through the axis along (c, s) and its highest particle top per radial
+// bin. A particle beside the cut plane is placed at its horizontal distance from the axis,
+// which maps it exactly onto the profile of an axisymmetric pile.
 DirectionResult build_profile(const std::vector<PileSphere>& spheres,
                               const std::vector<std::size_t>& pile, double x0, double y0,
                               double plate_z, double azimuth, double bin, double half_width) {
@@ -142,24 +143,42 @@ DirectionResult build_profile(const std::vector<PileSphere>& spheres,
     const double along = dx * c + dy * s;
     const double across = -dx * s + dy * c;
     if (along < 0.0 || std::abs(across) > half_width) continue;
-    const double rr = std::getenv("RHO") ? std::hypot(along, across) : along;
-    d.extent = std::max(d.extent, rr + p.radius);
-    const int lanes = std::getenv("LANES") ? std::atoi(std::getenv("LANES")) : 1;
-    const auto lane = std::min<std::size_t>(lanes - 1, static_cast<std::size_t>((across + half_width) / (2 * half_width) * lanes));
-    const auto k = static_cast<std::size_t>(rr / bin) * lanes + lane;
+    const double r = std::hypot(along, across);
+    d.extent = std::max(d.extent, r + p.radius);
+    const auto k = static_cast<std::size_t>(r / bin);
     if (k >= bins.size()) {
       bins.resize(k + 1);
       filled.resize(k + 1, 0);
     }
     const double top = p.centre.z + p.radius - plate_z;
-    if (!filled[k] || top > bins[k].h) bins[k] = {rr, top, false};
+    if (!filled[k] || top > bins[k].h) bins[k] = {r, top, false};
     filled[k] = 1;
   }
   for (std::size_t k = 0; k < bins.size(); ++k) {
     if (filled[k]) d.profile.push_back(bins[k]);
   }
-  std::sort(d.profile.begin(), d.profile.end(), [](const ProfilePoint& a, const ProfilePoint& b) { return a.r < b.r; });
   return d;
+}
+
+// Theil-Sen line: the median of the pairwise slopes and of the intercepts they leave. Robust
+// to the few deep holes of a rough profile, so it starts the least-squares rounds on the flank
+// and not on a line pulled towards them.
+LineFit theil_sen(const std::vector<ProfilePoint>& p, const std::vector<char>& use, double bin) {
+  std::vector<double> slopes;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (use[i] && use[j] && p[j].r - p[i].r > 0.5 * bin)
+        slopes.push_back((p[j].h - p[i].h) / (p[j].r - p[i].r));
+    }
+  }
+  LineFit f;
+  f.b = median(slopes);
+  std::vector<double> intercepts;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (use[i]) intercepts.push_back(p[i].h - f.b * p[i].r);
+  }
+  f.a = median(intercepts);
+  return f;
 }
 
 // Step 6: the flank line, iterated to a fixed set of points.
@@ -167,25 +186,25 @@ void fit_flank(DirectionResult& d, int number, double height, double diameter, d
                const ReposeOptions& o) {
   auto& p = d.profile;
   const double lo = o.fit_low * height, hi = o.fit_high * height;
-  const std::string where = "direction " + std::to_string(number) +
-                            format(" (azimuth %.1f deg)", d.azimuth_deg);
+  const std::string where =
+      "direction " + std::to_string(number) + format(" (azimuth %.1f deg)", d.azimuth_deg);
   std::vector<char> use(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) use[i] = p[i].h >= lo && p[i].h <= hi;
-  LineFit f;
-  for (int iteration = 0; iteration < 50; ++iteration) {
-    if (iteration == 0 && std::getenv("TS")) {
-      // (experimental) robust start
-    }
+  auto check_count = [&] {
     const auto n = static_cast<std::size_t>(std::count(use.begin(), use.end(), 1));
     if (n < o.min_fit_points) {
-      throw ReposeError(
-          where + ": " + std::to_string(n) + " profile point(s) on the flank between " +
-          format("%.0f %% and %.0f %% of the pile height (%.2f mm)", 100 * o.fit_low,
-                 100 * o.fit_high, 1e3 * height) +
-          ", need " + std::to_string(o.min_fit_points) +
-          ": the surface is flat or steps down at once (a flat layer, not a pile?)");
+      throw ReposeError(where + ": " + std::to_string(n) +
+                        " profile point(s) on the flank between " +
+                        format("%.0f %% and %.0f %% of the pile height (%.2f mm)", 100 * o.fit_low,
+                               100 * o.fit_high, 1e3 * height) +
+                        ", need " + std::to_string(o.min_fit_points) +
+                        ": the surface is flat or steps down at once (a flat layer, not a pile?)");
     }
-    f = fit_line(p, use);
+  };
+  LineFit f;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    check_count();
+    f = iteration == 0 ? theil_sen(p, use, bin) : fit_line(p, use);
     if (!(f.b < 0.0)) {
       throw ReposeError(where + format(": the surface profile does not descend from the axis "
                                        "(fitted slope %+.3f): flat or no flank",
@@ -194,11 +213,12 @@ void fit_flank(DirectionResult& d, int number, double height, double diameter, d
     // The line's radii between the height limits: the flank window for the next round.
     const double r_top = (f.a - hi) / -f.b, r_toe = (f.a - lo) / -f.b;
     if (r_toe > d.extent + 2.0 * bin) {
-      throw ReposeError(where + format(": the surface profile is flat: the fitted line (%.1f "
-                                       "deg) reaches %.0f %% of the pile height only at r = ",
-                                       std::atan(-f.b) / kDegree, 100 * o.fit_low) +
-                        format("%.1f mm, beyond the pile's edge at %.1f mm", 1e3 * r_toe,
-                               1e3 * d.extent));
+      throw ReposeError(
+          where +
+          format(": the surface profile is flat: the fitted line (%.1f "
+                 "deg) reaches %.0f %% of the pile height only at r = ",
+                 std::atan(-f.b) / kDegree, 100 * o.fit_low) +
+          format("%.1f mm, beyond the pile's edge at %.1f mm", 1e3 * r_toe, 1e3 * d.extent));
     }
     std::vector<double> residuals;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -208,11 +228,19 @@ void fit_flank(DirectionResult& d, int number, double height, double diameter, d
     const double limit = std::max(3.0 * 1.4826 * median(residuals), 0.5 * diameter);
     std::vector<char> next(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
-      next[i] = p[i].r >= r_top && p[i].r <= r_toe &&
-                std::abs(p[i].h - (f.a + f.b * p[i].r)) <= limit;
+      next[i] =
+          p[i].r >= r_top && p[i].r <= r_toe && std::abs(p[i].h - (f.a + f.b * p[i].r)) <= limit;
     }
     if (next == use) break;
     use = std::move(next);
+  }
+  // Least squares on the final points (the rounds may have stopped on the Theil-Sen start).
+  check_count();
+  f = fit_line(p, use);
+  if (!(f.b < 0.0)) {
+    throw ReposeError(where + format(": the surface profile does not descend from the axis "
+                                     "(fitted slope %+.3f): flat or no flank",
+                                     f.b));
   }
   d.slope = f.b;
   d.intercept = f.a;
@@ -287,8 +315,7 @@ std::vector<std::size_t> largest_connected_group(const std::vector<PileSphere>& 
   return group;
 }
 
-ReposeResult measure_repose_angle(const std::vector<PileSphere>& spheres,
-                                  const ReposeOptions& o) {
+ReposeResult measure_repose_angle(const std::vector<PileSphere>& spheres, const ReposeOptions& o) {
   check_options(o);
   if (spheres.size() < o.min_particles) {
     throw ReposeError("no pile: " + std::to_string(spheres.size()) +
@@ -321,16 +348,16 @@ ReposeResult measure_repose_angle(const std::vector<PileSphere>& spheres,
   }
   r.mean_diameter = diameter_sum / static_cast<double>(r.pile.size());
   r.bin_width = o.bin_width > 0 ? o.bin_width : r.mean_diameter;
-  r.strip_half_width = o.strip_half_width > 0 ? o.strip_half_width : r.mean_diameter;
+  r.strip_half_width = o.strip_half_width > 0 ? o.strip_half_width : 1.5 * r.mean_diameter;
 
   // Step 2: plate and height.
   r.plate_z = o.plate_z.value_or(bottom);
   r.pile_height = top - r.plate_z;
   if (r.pile_height < o.min_height_diameters * r.mean_diameter) {
-    throw ReposeError(format("no pile: the particles form a flat layer, %.2f mm = %.1f mean "
-                             "diameters high above the plate (need at least %.1f)",
-                             1e3 * r.pile_height, r.pile_height / r.mean_diameter,
-                             o.min_height_diameters));
+    throw ReposeError(
+        format("no pile: the particles form a flat layer, %.2f mm = %.1f mean "
+               "diameters high above the plate (need at least %.1f)",
+               1e3 * r.pile_height, r.pile_height / r.mean_diameter, o.min_height_diameters));
   }
 
   // Step 3: the axis.

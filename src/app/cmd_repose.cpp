@@ -52,8 +52,9 @@ Pile read_pile(const std::string& path) {
   if (fs::is_directory(path)) {
     pile.csv = (fs::path(path) / "particles.csv").string();
     if (!fs::exists(pile.csv)) {
-      throw SceneError(path + ": a run folder must hold particles.csv (or give a CSV file "
-                              "with its columns)");
+      throw SceneError(path +
+                       ": a run folder must hold particles.csv (or give a CSV file "
+                       "with its columns)");
     }
   } else if (!fs::exists(path)) {
     throw SceneError(path + ": no such run folder or file");
@@ -79,9 +80,12 @@ ReposeOptions options_from(const ReposeArgs& a) {
   return o;
 }
 
-nlohmann::json summary_json(const Pile& pile, const ReposeResult& r, const ReposeOptions& o) {
-  nlohmann::json angles = nlohmann::json::array(), azimuths = nlohmann::json::array();
-  nlohmann::json per = nlohmann::json::array();
+// The --json object (ordered_json keeps the keys in the order written).
+nlohmann::ordered_json summary_json(const Pile& pile, const ReposeResult& r,
+                                    const ReposeOptions& o) {
+  nlohmann::ordered_json angles = nlohmann::ordered_json::array(),
+                         azimuths = nlohmann::ordered_json::array();
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
   for (const auto& d : r.directions) {
     angles.push_back(d.angle_deg);
     azimuths.push_back(d.azimuth_deg);
@@ -126,11 +130,11 @@ std::string format_line(const char* pattern, Args... args) {
 }
 
 void print_table(const Pile& pile, const ReposeResult& r) {
-  std::cout << format_line("%s (t = %g s): pile of %zu particles (%zu ignored), height %.2f mm, "
-                           "radius %.2f mm\n",
-                           pile.csv.c_str(), pile.time, r.pile.size(),
-                           pile.spheres.size() - r.pile.size(), 1e3 * r.pile_height,
-                           1e3 * r.pile_radius)
+  std::cout << format_line(
+                   "%s (t = %g s): pile of %zu particles (%zu ignored), height %.2f mm, "
+                   "radius %.2f mm\n",
+                   pile.csv.c_str(), pile.time, r.pile.size(), pile.spheres.size() - r.pile.size(),
+                   1e3 * r.pile_height, 1e3 * r.pile_radius)
             << format_line("axis (%.2f, %.2f) mm, plate z = %.2f mm\n", 1e3 * r.axis.x,
                            1e3 * r.axis.y, 1e3 * r.plate_z)
             << format_line("%9s %11s %10s %8s %7s %17s %9s\n", "direction", "azimuth deg",
@@ -141,15 +145,15 @@ void print_table(const Pile& pile, const ReposeResult& r) {
                              d.azimuth_deg, d.angle_deg, d.angle_se_deg, d.points_used,
                              1e3 * d.r_min, 1e3 * d.r_max, 1e3 * d.rms);
   }
-  std::cout << format_line("angle of repose %.2f deg, spread %.2f deg (std over %zu "
-                           "directions), min %.2f, max %.2f\n",
-                           r.summary.mean, r.summary.spread, r.directions.size(), r.summary.min,
-                           r.summary.max);
+  std::cout << format_line(
+      "angle of repose %.2f deg, spread %.2f deg (std over %zu "
+      "directions), min %.2f, max %.2f\n",
+      r.summary.mean, r.summary.spread, r.directions.size(), r.summary.min, r.summary.max);
 }
 
 // The data the plot script draws: particles (pile and ignored), axis, and every profile.
-nlohmann::json plot_json(const Pile& pile, const ReposeResult& r, const ReposeOptions& o) {
-  nlohmann::json j = summary_json(pile, r, o);
+nlohmann::ordered_json plot_json(const Pile& pile, const ReposeResult& r, const ReposeOptions& o) {
+  nlohmann::ordered_json j = summary_json(pile, r, o);
   std::vector<char> in_pile(pile.spheres.size(), 0);
   for (const std::size_t i : r.pile) in_pile[i] = 1;
   auto columns = [&](bool want) {
@@ -161,7 +165,7 @@ nlohmann::json plot_json(const Pile& pile, const ReposeResult& r, const ReposeOp
       z.push_back(pile.spheres[i].centre.z);
       rad.push_back(pile.spheres[i].radius);
     }
-    return nlohmann::json{{"x", x}, {"y", y}, {"z", z}, {"r", rad}};
+    return nlohmann::ordered_json{{"x", x}, {"y", y}, {"z", z}, {"r", rad}};
   };
   j["particles"] = columns(true);
   j["ignored"] = columns(false);
@@ -202,8 +206,9 @@ std::string find_plot_script() {
   for (const auto& c : candidates) {
     if (fs::exists(c / "plot_repose.py")) return (c / "plot_repose.py").string();
   }
-  throw SceneError("--plot: tools/plot_repose.py not found next to the clod executable; set "
-                   "CLOD_TOOLS_DIR to the folder that holds it");
+  throw SceneError(
+      "--plot: tools/plot_repose.py not found next to the clod executable; set "
+      "CLOD_TOOLS_DIR to the folder that holds it");
 }
 
 // Debian's python3-matplotlib belongs to /usr/bin/python3, which a python3 earlier on PATH
@@ -217,15 +222,16 @@ std::string python_interpreter() {
 void write_plot(const Pile& pile, const ReposeResult& r, const ReposeOptions& o,
                 const std::string& png) {
   const std::string script = find_plot_script();
-  const fs::path data = fs::temp_directory_path() /
-                        ("clod_repose_" + std::to_string(::getpid()) + "_profiles.json");
+  const fs::path data =
+      fs::temp_directory_path() / ("clod_repose_" + std::to_string(::getpid()) + "_profiles.json");
   {
     std::ofstream out(data);
     out << plot_json(pile, r, o).dump();
     if (!out) throw SceneError(data.string() + ": cannot write the plot data");
   }
-  const std::string command = shell_quote(python_interpreter()) + " " + shell_quote(script) +
-                              " " + shell_quote(data.string()) + " " + shell_quote(png);
+  const std::string command = shell_quote(python_interpreter()) + " " + shell_quote(script) + " " +
+                              shell_quote(data.string()) + " " + shell_quote(png) +
+                              " 1>&2";  // stdout is for the table or the JSON
   const int status = std::system(command.c_str());
   fs::remove(data);
   if (status != 0) {
@@ -241,7 +247,7 @@ void run_repose(const ReposeArgs& a) {
   const ReposeResult r = measure_repose_angle(pile.spheres, o);
   if (!a.plot.empty()) write_plot(pile, r, o, a.plot);
   if (a.json) {
-    nlohmann::json j = summary_json(pile, r, o);
+    nlohmann::ordered_json j = summary_json(pile, r, o);
     if (!a.plot.empty()) j["plot"] = a.plot;
     std::cout << j.dump(2) << '\n';
   } else {
@@ -275,7 +281,7 @@ void register_repose_command(CLI::App& app) {
   cmd->add_option("--bin-width", a->bin_width,
                   "Radial bin of the profile [m]; default the mean particle diameter");
   cmd->add_option("--strip-half-width", a->strip_half_width,
-                  "Half-width of each direction's vertical cut [m]; default the mean diameter");
+                  "Half-width of each direction's vertical cut [m]; default 1.5 mean diameters");
   cmd->add_option("--apex-fraction", a->apex_fraction,
                   "Axis: x-y centroid of the particles in this top fraction of the height")
       ->capture_default_str();

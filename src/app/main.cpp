@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "app/cmd_repose.hpp"
 #include "app/cmd_shape.hpp"
 #include "app/commands.hpp"
 #include "version.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   clod::register_run_command(app);
   clod::register_validate_command(app);
   clod::register_shape_command(app);
+  clod::register_repose_command(app);
 #ifdef CLOD_HAVE_DOE
   clod::register_doe_command(app);
 #endif
