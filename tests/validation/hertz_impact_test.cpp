@@ -20,7 +20,8 @@ ImpactRecord record(Simulation& sim, bool wall, double r, double steps_limit) {
   for (int s = 0; s < steps_limit; ++s) {
     sim.step();
     const Particles& p = sim.particles();
-    const double overlap = wall ? r - p.position[0].z : 2.0 * r - norm(p.position[1] - p.position[0]);
+    const double overlap =
+        wall ? r - p.position[0].z : 2.0 * r - norm(p.position[1] - p.position[0]);
     if (overlap > 0.0) rec.duration += dt;
     rec.max_overlap = std::max(rec.max_overlap, overlap);
     rec.max_force = std::max(rec.max_force, norm(p.force[0]));
@@ -35,7 +36,8 @@ struct Theory {
 Theory hertz(double m_eff, double r_eff, double e_star, double v) {
   const double k = 15.0 * m_eff / (16.0 * e_star * std::sqrt(r_eff));
   const double d = std::pow(k * v * v, 0.4);
-  return {2.9432 * std::pow(k, 0.4) * std::pow(v, -0.2), d, 4.0 / 3.0 * e_star * std::sqrt(r_eff) * std::pow(d, 1.5)};
+  return {2.9432 * std::pow(k, 0.4) * std::pow(v, -0.2), d,
+          4.0 / 3.0 * e_star * std::sqrt(r_eff) * std::pow(d, 1.5)};
 }
 
 Interaction elastic_frictionless() {
@@ -64,7 +66,8 @@ TEST(HertzImpact, SphereSphereMatchesTheoryWithinOnePercent) {
 TEST(HertzImpact, SphereWallMatchesTheoryWithinOnePercent) {
   const double r = 5e-3, v = 0.5, dt = 2e-8;
   std::vector<PlaneWall> walls{{{0, 0, 0}, {0, 0, 1}, 1, 0, {}}};
-  auto sim = test::make_simulation({test::glass(), test::steel()}, elastic_frictionless(), walls, dt);
+  auto sim =
+      test::make_simulation({test::glass(), test::steel()}, elastic_frictionless(), walls, dt);
   sim->add_particle(test::sphere({0, 0, r + 1e-7}, r, {0, 0, -v}));
   const ImpactRecord rec = record(*sim, true, r, 3000);
   const Material g = test::glass(), s = test::steel();

@@ -48,7 +48,8 @@ TEST_P(Restitution, SphereWallEqualsInputForSoilOnSteel) {
 
 TEST_P(Restitution, IndependentOfImpactSpeed) {
   const double e = GetParam();
-  EXPECT_NEAR(measured_restitution_sphere_sphere(e, 0.05), measured_restitution_sphere_sphere(e, 2.0), 0.005);
+  EXPECT_NEAR(measured_restitution_sphere_sphere(e, 0.05),
+              measured_restitution_sphere_sphere(e, 2.0), 0.005);
 }
 
 INSTANTIATE_TEST_SUITE_P(SeveralE, Restitution, ::testing::Values(0.2, 0.4, 0.6, 0.9));
