@@ -28,13 +28,13 @@ die() { echo "run_settle: $*" >&2; exit 1; }
 for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4)"; done
 
 # --- which codes can run here ------------------------------------------------------------
-codes=""
+codes=""; need_peers=0
 for c in $CODES; do
   case $c in
   lig|lmp)
     if ! command -v "${EXE[$c]}" >/dev/null || ! command -v mpirun >/dev/null; then
-      echo "run_settle: skipping $c: '${EXE[$c]}' or 'mpirun' not found; install the peers with:"
-      echo "  apt-get install liggghts lammps openmpi-bin"
+      echo "run_settle: skipping $c: '${EXE[$c]}' or 'mpirun' not found"
+      need_peers=1
       continue
     fi ;;
   clod)
@@ -46,6 +46,7 @@ for c in $CODES; do
   esac
   codes="$codes $c"
 done
+[ $need_peers = 1 ] && echo "run_settle: install the peers with: apt-get install liggghts lammps openmpi-bin"
 $PY -c "import numpy" 2>/dev/null || die "/usr/bin/python3 lacks numpy: apt-get install python3-numpy"
 case " $STAGES " in *" bench "*)
   [ -x /usr/bin/time ] || die "/usr/bin/time missing (peak memory): apt-get install time" ;;

@@ -183,12 +183,14 @@ int run_scene(const RunOptions& o) {
     writer.write_run_json(record);
     throw;
   }
+  // The timing block covers the steps only, not the final frame and checkpoint.
+  const auto steps_end = std::chrono::steady_clock::now();
   if (last_frame_step != sim.step_index()) frame();
   checkpoint("final.ckpt");
   progress.finish();
   const auto wall_end = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(wall_end - wall_start).count();
-  const double timed = std::chrono::duration<double>(wall_end - timed_start).count();
+  const double timed = std::chrono::duration<double>(steps_end - timed_start).count();
   const long long timed_steps =
       std::max<long long>(0, sim.step_index() - first_step - o.warmup_steps);
   const double n = static_cast<double>(sim.particles().size());
