@@ -193,7 +193,7 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
   constexpr int kMaxCandidates = 32;
   Candidate found[kMaxCandidates];
   int count = 0;
-  for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1] && count < kMaxCandidates; ++k) {
+  for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
     const MeshBody& body = meshes[candidate_mesh_[k]];
     const TriangleIndices& tri = body.local.triangles[candidate_triangle_[k]];
     const ClosestPoint cp =
@@ -201,7 +201,17 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
     const double d2 = norm2(x - cp.point);
     if (d2 >= reach * reach || d2 == 0.0) continue;
     const int rank = cp.feature == TriangleFeature::face ? 0 : (is_edge(cp.feature) ? 1 : 2);
-    found[count++] = {candidate_mesh_[k], candidate_triangle_[k], cp, std::sqrt(d2), rank};
+    const Candidate c{candidate_mesh_[k], candidate_triangle_[k], cp, std::sqrt(d2), rank};
+    if (count < kMaxCandidates) {
+      found[count++] = c;
+      continue;
+    }
+    // More triangles within reach than the buffer holds (a very fine mesh): keep the nearest.
+    int farthest = 0;
+    for (int f = 1; f < count; ++f) {
+      if (found[f].distance > found[farthest].distance) farthest = f;
+    }
+    if (c.distance < found[farthest].distance) found[farthest] = c;
   }
   // 2. Faces first, then edges, then vertices; nearest first within a rank.
   std::sort(found, found + count, [](const Candidate& a, const Candidate& b) {
