@@ -19,7 +19,9 @@ materials:
   steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}
 interactions:
   - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.14}
-  - {materials: [soil, steel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.14}
+  # Soil-steel has no cohesion: the study's JKR (X7) is the soil-soil surface energy (Section 2.6,
+  # "between soil particles"). The other reading is surface_energy: 0.14 here too.
+  - {materials: [soil, steel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.0}
 walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
 factories:

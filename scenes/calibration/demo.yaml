@@ -45,7 +45,7 @@ factors:                              # the four the study found significant (Ta
     high: 0.5
   - name: X7
     description: JKR surface energy (J/m^2)
-    keys: [interactions.0.surface_energy, interactions.1.surface_energy]
+    keys: [interactions.0.surface_energy]
     low: 0.125
     high: 0.275
 screening: {design: plackett-burman, runs: 12, alpha: 0.05}

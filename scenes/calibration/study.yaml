@@ -45,9 +45,10 @@ factors:                            # Table 3; the interactions are [soil, soil]
     keys: [interactions.1.rolling_friction]
     low: 0.05
     high: 0.25
-  - name: X7                        # one surface energy for soil-soil and soil-steel
+  - name: X7                        # the soil-soil surface energy (soil-steel has none, Section 2.6;
+                                    # add interactions.1.surface_energy for the other reading)
     description: JKR surface energy (J/m^2)
-    keys: [interactions.0.surface_energy, interactions.1.surface_energy]
+    keys: [interactions.0.surface_energy]
     low: 0.05                       # Table 3 gives 0.25 as its centre, Table 6 uses 0.20, the
     high: 0.35                      # mid level, which the non-significant case uses too
 screening: {design: plackett-burman, runs: 12, alpha: 0.05}

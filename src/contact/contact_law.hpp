@@ -56,11 +56,11 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   history.bonded = 1.0;  // marks a live contact; hysteretic JKR keeps it until delta_c
   const Vec3& n = c.normal;
 
-  // 1. Normal elastic force.
-  double contact_radius, elastic;
+  // 1. Normal elastic force; `repulsive` is its Hertzian part 4 E* a^3 / (3 R*).
+  double contact_radius, elastic, repulsive;
   if (p.cohesion == CohesionModel::kNone) {
     contact_radius = hertz_contact_radius(c.r_eff, c.overlap);
-    elastic = hertz_force(p.e_star, c.r_eff, contact_radius);
+    elastic = repulsive = hertz_force(p.e_star, c.r_eff, contact_radius);
   } else {
     // Eq. 3 through s = sqrt(a): F = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) s^3.
     const double jp = c.r_eff * p.jkr_root_coef, jq = c.r_eff * c.overlap;
@@ -69,8 +69,9 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     if (s < 0.0) s = jkr_sqrt_contact_radius(jp, jq);
     history.jkr_root = s;
     contact_radius = s * s;
-    elastic = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff) -
-              p.jkr_adhesion_coef * s * s * s;
+    repulsive =
+        4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff);
+    elastic = repulsive - p.jkr_adhesion_coef * s * s * s;
   }
 
   // 2. Normal damping (may make the total slightly attractive at the end of an impact, on purpose).
@@ -79,15 +80,19 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   const double eta_n = damping_coefficient(p.beta, s_n, c.m_eff);
   const double normal_force = elastic - eta_n * v_n;
 
-  // 3. The normal load that bounds friction and rolling: the elastic force. The damping force
-  //    integrates to zero over an impact (its coefficient depends on the overlap only), so the
-  //    elastic impulse is the whole normal impulse and a sliding impact transfers mu times it,
-  //    as impulse theory has it; nor does friction act while damping makes the force attractive.
-  //    With JKR: the elastic force plus twice the pull-off force 3 pi gamma R* (as LAMMPS), so a
-  //    cohesive contact at zero net force still resists sliding and rolling.
-  const double load = p.cohesion == CohesionModel::kNone
-                          ? elastic
-                          : std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
+  // 3. The normal loads that bound friction and rolling. Without cohesion: the elastic force.
+  //    The damping force integrates to zero over an impact (its coefficient depends on the
+  //    overlap only), so the elastic impulse is the whole normal impulse and a sliding impact
+  //    transfers mu times it, as impulse theory has it; nor does friction act while damping makes
+  //    the force attractive. With JKR (docs/contact-law.md, "Friction load"): EDEM's positive
+  //    repulsive part 4 E* a^3 / (3 R*), which stays positive in the attractive range because a
+  //    does, or LAMMPS' |F + 6 pi gamma R*|.
+  double friction_load = elastic, rolling_load = elastic;
+  if (p.cohesion != CohesionModel::kNone) {
+    const double lammps = std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
+    friction_load = p.friction_load == FrictionLoad::kEdem ? repulsive : lammps;
+    rolling_load = p.rolling_load == FrictionLoad::kEdem ? repulsive : lammps;
+  }
 
   // 4. Tangential spring, damping and Coulomb limit.
   const Vec3 v_t = c.v_rel - v_n * n;
@@ -95,7 +100,7 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   const double s_t = tangential_stiffness(p.g_star, contact_radius);
   // eta_t = -2 sqrt(5/6) beta sqrt(S_t m*) = eta_n sqrt(S_t / S_n)
   const Vec3 tangential = mindlin_tangential_force(
-      history.tangential, v_t, dt, s_t, eta_n * p.tangential_damping_ratio, p.friction * load);
+      history.tangential, v_t, dt, s_t, eta_n * p.tangential_damping_ratio, p.friction * friction_load);
   out.force = normal_force * n + tangential;
   const Vec3 n_cross_t = cross(n, tangential);
   out.torque_i = -c.arm_i * n_cross_t;
@@ -107,12 +112,12 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
       case RollingModel::kNone:
         break;
       case RollingModel::kConstantTorqueEdem:
-        out.torque_i += constant_rolling_torque(c.omega_i, p.rolling_friction, load, c.arm_i);
-        out.torque_j += constant_rolling_torque(c.omega_j, p.rolling_friction, load, c.arm_j);
+        out.torque_i += constant_rolling_torque(c.omega_i, p.rolling_friction, rolling_load, c.arm_i);
+        out.torque_j += constant_rolling_torque(c.omega_j, p.rolling_friction, rolling_load, c.arm_j);
         break;
       case RollingModel::kConstantTorqueRelative: {
         const Vec3 torque =
-            constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction, load, c.r_eff);
+            constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction, rolling_load, c.r_eff);
         out.torque_i += torque;
         out.torque_j -= torque;
         break;
@@ -124,7 +129,7 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
         const double arm = p.rolling_friction * c.r_eff;
         const Vec3 torque =
             epsd_rolling_torque(history.rolling, omega_roll, dt, 2.25 * s_n * arm * arm,
-                                p.rolling_damping, c.rolling_inertia, arm * load);
+                                p.rolling_damping, c.rolling_inertia, arm * rolling_load);
         out.torque_i += torque;
         out.torque_j -= torque;
         break;

@@ -1,5 +1,6 @@
 #pragma once
 // Materials and the per-pair contact parameters derived from them (EDEM conventions).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct Interaction {
   double surface_energy = 0.0;    ///< JKR gamma (J/m^2); 0 = no cohesion
   RollingModel rolling = RollingModel::kConstantTorqueEdem;
   CohesionModel cohesion = CohesionModel::kJkr;  ///< used only when surface_energy > 0
+  /// Load bounding friction; unset = the cohesion model's own source (classic JKR: EDEM,
+  /// hysteretic JKR: LAMMPS).
+  std::optional<FrictionLoad> friction_load;
+  /// Load bounding the rolling torque; unset = the friction load (EDEM does not document a
+  /// separate rolling load).
+  std::optional<FrictionLoad> rolling_load;
 };
 
 /// Effective moduli of two materials:

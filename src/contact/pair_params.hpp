@@ -27,6 +27,17 @@ enum class CohesionModel : std::uint8_t {
   kJkrHysteretic,
 };
 
+/// The normal load that bounds Coulomb friction and the rolling torque of a cohesive contact.
+enum class FrictionLoad : std::uint8_t {
+  /// EDEM's Hertz-Mindlin with JKR: the positive, repulsive (Hertzian) part of the JKR force,
+  /// L = 4 E* a^3 / (3 R*), with a the JKR contact radius; 12 pi gamma R* at zero net force, and
+  /// still positive in the attractive range (a > 0 down to delta_c).
+  kEdem,
+  /// LAMMPS' granular `jkr`: the net elastic force plus twice the pull-off force,
+  /// L = |F + 6 pi gamma R*|; 6 pi gamma R* at zero net force.
+  kLammps,
+};
+
 /// Everything the contact law needs about a material pair. SI units throughout.
 struct PairParams {
   double e_star = 0.0;    ///< effective Young's modulus E* (Pa)
@@ -38,6 +49,8 @@ struct PairParams {
   double surface_energy = 0.0;    ///< JKR surface energy gamma (J/m^2)
   RollingModel rolling = RollingModel::kConstantTorqueEdem;
   CohesionModel cohesion = CohesionModel::kNone;
+  FrictionLoad friction_load = FrictionLoad::kEdem;  ///< bounds sliding (cohesive pairs only)
+  FrictionLoad rolling_load = FrictionLoad::kEdem;   ///< bounds the rolling torque (cohesive only)
   /// Derived (set by make_pair_params): |delta_c|^3 / R* (m^2), so the hot loop tests the end of
   /// the cohesive range as -delta^3 > jkr_range_coef R* without a cube root.
   double jkr_range_coef = 0.0;

@@ -80,6 +80,15 @@ CohesionModel parse_cohesion(const YamlReader& r) {
   r.fail("cohesion", "unknown model '" + s + "'; use jkr, jkr_hysteretic or none");
 }
 
+std::optional<FrictionLoad> parse_load(const YamlReader& r, const char* key) {
+  if (!r.has(key)) return std::nullopt;
+  const std::string s = r.text(key, "");
+  if (s == "edem") return FrictionLoad::kEdem;
+  if (s == "lammps") return FrictionLoad::kLammps;
+  r.fail(key, "unknown load '" + s +
+                  "'; use edem (4 E* a^3 / (3 R*)) or lammps (|F + 6 pi gamma R*|)");
+}
+
 // simulation.stop.clog: the region is a mesh's bounding box (the mesh name is checked once the
 // meshes are read) or an explicit box.
 ClogSpec parse_clog(const YamlReader& r) {
@@ -567,7 +576,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   for (std::size_t k = 0; k < interactions.size(); ++k) {
     const YamlReader r = interactions.at(k);
     r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
-                  "surface_energy", "rolling_model", "rolling_damping", "cohesion"});
+                  "surface_energy", "rolling_model", "rolling_damping", "cohesion",
+                  "friction_load", "rolling_load"});
     InteractionSpec spec;
     spec.line = r.line();
     const YamlReader names = r.child("materials");
@@ -583,6 +593,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     v.rolling = parse_rolling(r);
     v.rolling_damping = r.non_negative("rolling_damping", v.rolling_damping);
     v.cohesion = parse_cohesion(r);
+    v.friction_load = parse_load(r, "friction_load");
+    v.rolling_load = parse_load(r, "rolling_load");
     scene.interactions.push_back(spec);
   }
 

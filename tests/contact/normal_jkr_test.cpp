@@ -119,8 +119,10 @@ TEST(JkrContactLaw, HysteresticModelFormsOnlyOnTouchingAndHoldsToDeltaC) {
   EXPECT_EQ(law_force(p, -1.0 * kUnit, h), 0.0) << "stays broken until touching again";
 }
 
-TEST(JkrContactLaw, FrictionLimitUsesLoadPlusTwicePullOff) {
-  const PairParams p = soil_pair(CohesionModel::kJkr);
+// Hysteretic JKR keeps its source's (LAMMPS') friction load |F + 6 pi gamma R*|; classic JKR's
+// EDEM load is tested in validation/jkr_friction_test.cpp.
+TEST(JkrContactLaw, HystereticFrictionLimitUsesLoadPlusTwicePullOff) {
+  const PairParams p = soil_pair(CohesionModel::kJkrHysteretic);
   const double a0 = std::cbrt(9.0 * kPi * kGamma * kReff * kReff / kEStar);
   ContactInput c;
   c.normal = {0, 0, 1};
