@@ -41,8 +41,9 @@ TEST(CalibrationConfig, StudyFileHasTheStudysFactorsAndDesigns) {
   EXPECT_EQ(c.factors[1].keys, std::vector<std::string>{"interactions.0.static_friction"});
   EXPECT_DOUBLE_EQ(c.factors[1].low, 0.2);
   EXPECT_DOUBLE_EQ(c.factors[1].high, 0.6);
-  // X7 sets the surface energy of both pairs; its mid (and fixed) level is Table 6's 0.20.
-  EXPECT_EQ(c.factors[6].keys.size(), 2u);
+  // X7 is the soil-soil surface energy only (soil-steel has none, Section 2.6); its mid (and
+  // fixed) level is Table 6's 0.20.
+  EXPECT_EQ(c.factors[6].keys, std::vector<std::string>{"interactions.0.surface_energy"});
   EXPECT_DOUBLE_EQ(c.factors[6].fixed, 0.2);
   EXPECT_EQ(c.screening.runs, 12);
   EXPECT_EQ(c.surface.design, "ccd");
