@@ -36,6 +36,7 @@ clod_test(motion_tests
 )
 clod_test(neighbor_tests
   neighbor/neighbor_list_test.cpp
+  neighbor/rebuild_criterion_test.cpp
 )
 clod_test(solver_tests
   solver/determinism_test.cpp

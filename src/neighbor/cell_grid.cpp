@@ -21,9 +21,13 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     }
     first = false;
   }
-  // Keep the cell count proportional to the particle count even when a few particles fly far.
+  // Keep the cell count bounded even when a few particles fly far. The bound must not bite in
+  // ordinary scenes: a funnel's particles span a tall, mostly empty box (300,000 cells of the
+  // contact range for 5,000 particles), and cells grown to fit 8 per particle held ~90 particles
+  // each in the pile below, so the search tested ~2,500 candidates per particle. Up to 2^21
+  // cells (8 MiB, cleared in well under a millisecond) are always allowed.
   double size = min_cell_size;
-  const double max_cells = 8.0 * static_cast<double>(n) + 1000.0;
+  const double max_cells = std::max(8.0 * static_cast<double>(n) + 1000.0, 2097152.0);
   for (;;) {
     double total = 1.0;
     for (int a = 0; a < 3; ++a) {

@@ -26,6 +26,28 @@ class CellGrid {
   std::span<const std::uint32_t> sorted() const { return sorted_; }
   /// The distinct cells adjacent to (and including) `cell`, periodic images folded.
   void neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
+  /// Calls visit(c) for the same cells in the same (ascending) order, without a list: the fast
+  /// path for grids with no periodic axis, where the stencil is a clipped 3 x 3 x 3 block.
+  template <class Visit>
+  void for_each_neighbor_cell(std::uint32_t cell, std::vector<std::uint32_t>& scratch,
+                              Visit&& visit) const {
+    if (periodic_[0] || periodic_[1] || periodic_[2]) {
+      neighbor_cells(cell, scratch);
+      for (std::uint32_t c : scratch) visit(c);
+      return;
+    }
+    const auto nx = static_cast<std::uint32_t>(dims_[0]), ny = static_cast<std::uint32_t>(dims_[1]),
+               nz = static_cast<std::uint32_t>(dims_[2]);
+    const std::uint32_t cx = cell % nx, cy = (cell / nx) % ny, cz = cell / (nx * ny);
+    const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx ? cx + 1 : cx;
+    const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = cy + 1 < ny ? cy + 1 : cy;
+    const std::uint32_t z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < nz ? cz + 1 : cz;
+    for (std::uint32_t z = z0; z <= z1; ++z)
+      for (std::uint32_t y = y0; y <= y1; ++y) {
+        const std::uint32_t row = (z * ny + y) * nx;
+        for (std::uint32_t x = x0; x <= x1; ++x) visit(row + x);
+      }
+  }
 
  private:
   std::array<int, 3> dims_{1, 1, 1};

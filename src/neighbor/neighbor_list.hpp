@@ -58,6 +58,12 @@ class NeighborList {
   std::vector<std::size_t> incoming_offsets_{0};
   std::vector<std::uint32_t> incoming_pair_;
   std::size_t builds_ = 0;
+  static constexpr std::size_t kRowBlock = 2048;            // rows per search task
+  std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse
+  // The previous build's arrays, reused as the next build's output (capacity kept).
+  std::vector<std::size_t> spare_offsets_;
+  std::vector<std::uint32_t> spare_partner_;
+  std::vector<ContactHistory> spare_history_;
 };
 
 }  // namespace clod

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "contact/contact_law.hpp"
 #include "geometry/closest_point.hpp"
@@ -10,13 +9,6 @@
 namespace clod {
 
 namespace {
-
-std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) {
-  // 21 bits per axis, offset to stay positive: cells of millimetres span kilometres.
-  constexpr std::int64_t kOffset = 1 << 20;
-  return (static_cast<std::uint64_t>(x + kOffset) << 42) |
-         (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
-}
 
 struct Candidate {
   std::uint32_t mesh, triangle;
@@ -37,6 +29,96 @@ bool feature_on_triangle(const TriangleMesh& mesh, const Candidate& c, std::uint
 
 }  // namespace
 
+std::int64_t MeshContacts::TriangleGrid::cell_of(const Vec3& x) const {
+  std::int64_t index = 0;
+  for (int a = 2; a >= 0; --a) {
+    const double f = (x[a] - origin[a]) / size;
+    if (!(f >= 0.0) || f >= static_cast<double>(dims[static_cast<std::size_t>(a)])) return -1;
+    index = index * dims[static_cast<std::size_t>(a)] + static_cast<std::int64_t>(f);
+  }
+  return index;
+}
+
+void MeshContacts::build_triangle_grid(const std::vector<MeshBody>& meshes, double cell) {
+  TriangleGrid& g = grid_;
+  grid_cell_ = cell;
+  // Each triangle's box grown by half a cell; the grid spans the union of those boxes.
+  struct Box {
+    Vec3 lo, hi;
+  };
+  std::vector<Box> boxes;
+  std::vector<std::uint64_t> codes;
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi = -lo;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const MeshBody& body = meshes[m];
+    for (std::size_t t = 0; t < body.local.triangles.size(); ++t) {
+      const TriangleIndices& tri = body.local.triangles[t];
+      Box box{body.world[tri[0]], body.world[tri[0]]};
+      for (int c = 1; c < 3; ++c) {
+        const Vec3& v = body.world[tri[static_cast<std::size_t>(c)]];
+        for (int a = 0; a < 3; ++a) {
+          box.lo[a] = std::min(box.lo[a], v[a]);
+          box.hi[a] = std::max(box.hi[a], v[a]);
+        }
+      }
+      for (int a = 0; a < 3; ++a) {
+        box.lo[a] -= 0.5 * cell;
+        box.hi[a] += 0.5 * cell;
+        lo[a] = std::min(lo[a], box.lo[a]);
+        hi[a] = std::max(hi[a], box.hi[a]);
+      }
+      boxes.push_back(box);
+      codes.push_back((static_cast<std::uint64_t>(m) << 32) | t);
+    }
+  }
+  g.start.assign(1, 0);
+  g.items.clear();
+  g.dims = {0, 0, 0};
+  if (boxes.empty()) return;
+  // Cells no smaller than `cell` (half a cell still covers the largest reach); grown when a
+  // large, finely meshed scene would need more than 2^22 of them.
+  double size = cell;
+  for (;;) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) total *= std::floor((hi[a] - lo[a]) / size) + 1.0;
+    if (total <= 4194304.0) break;
+    size *= std::cbrt(total / 4194304.0) * 1.01;
+  }
+  g.size = size;
+  g.origin = lo;
+  for (int a = 0; a < 3; ++a) {
+    g.dims[static_cast<std::size_t>(a)] = static_cast<std::int64_t>((hi[a] - lo[a]) / size) + 1;
+  }
+  const auto span_of = [&](const Box& box, int a, std::int64_t& c0, std::int64_t& c1) {
+    const std::int64_t top = g.dims[static_cast<std::size_t>(a)] - 1;
+    c0 = std::clamp(static_cast<std::int64_t>((box.lo[a] - lo[a]) / size), std::int64_t{0}, top);
+    c1 = std::clamp(static_cast<std::int64_t>((box.hi[a] - lo[a]) / size), std::int64_t{0}, top);
+  };
+  const std::size_t cells = static_cast<std::size_t>(g.dims[0] * g.dims[1] * g.dims[2]);
+  std::vector<std::uint32_t> count(cells + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      std::int64_t c0[3], c1[3];
+      for (int a = 0; a < 3; ++a) span_of(boxes[k], a, c0[a], c1[a]);
+      for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
+        for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
+          for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
+            const auto c = static_cast<std::size_t>((z * g.dims[1] + y) * g.dims[0] + x);
+            if (pass == 0) {
+              ++count[c + 1];
+            } else {
+              g.items[count[c]++] = codes[k];
+            }
+          }
+    }
+    if (pass == 0) {
+      for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+      g.start = count;
+      g.items.resize(count[cells]);
+    }
+  }
+}
+
 void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes,
                          double extra_range, std::span<const std::size_t> old_slot,
                          std::size_t previous_count) {
@@ -46,65 +128,57 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   const double reach = r_max + extra_range;
   const double cell = std::max(2.0 * reach, 1e-9);
 
-  // Bin every triangle into the cells its box, grown by the largest reach, overlaps. The grid
-  // is reused while no mesh moves and the particles' reach has not grown.
+  // Bin every triangle into the cells its box, grown by half a cell (at least the largest
+  // reach), overlaps: a dense grid over the meshes' grown bounding box, in CSR form, so that a
+  // lookup is one index computation (a hash map's chains were half the cost of a funnel's
+  // rebuild). The grid is reused while no mesh moves and the particles' reach has not grown.
   bool any_moves = false;
   for (const MeshBody& body : meshes) any_moves = any_moves || body.moves();
   if (any_moves || !grid_valid_ || cell > grid_cell_) {
-    grid_.clear();
-    grid_cell_ = cell;
-    for (std::size_t m = 0; m < meshes.size(); ++m) {
-      const MeshBody& body = meshes[m];
-      for (std::size_t t = 0; t < body.local.triangles.size(); ++t) {
-        const TriangleIndices& tri = body.local.triangles[t];
-        Vec3 lo = body.world[tri[0]], hi = lo;
-        for (int c = 1; c < 3; ++c) {
-          const Vec3& v = body.world[tri[static_cast<std::size_t>(c)]];
-          for (int a = 0; a < 3; ++a) {
-            lo[a] = std::min(lo[a], v[a]);
-            hi[a] = std::max(hi[a], v[a]);
-          }
-        }
-        const double grow = 0.5 * cell;
-        std::int64_t c0[3], c1[3];
-        for (int a = 0; a < 3; ++a) {
-          c0[a] = static_cast<std::int64_t>(std::floor((lo[a] - grow) / cell));
-          c1[a] = static_cast<std::int64_t>(std::floor((hi[a] + grow) / cell));
-        }
-        for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
-          for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-            for (std::int64_t x = c0[0]; x <= c1[0]; ++x)
-              grid_[cell_key(x, y, z)].push_back((static_cast<std::uint64_t>(m) << 32) | t);
-      }
-    }
+    build_triangle_grid(meshes, cell);
     grid_valid_ = !any_moves;
   }
-  const double grid_cell = grid_cell_;
-  const auto& grid = grid_;
+  const TriangleGrid& grid = grid_;
 
-  // Each particle's candidates: the triangles of its cell within its own reach.
+  // Each particle's candidates: the triangles of its cell within its own reach. Blocks of
+  // particles search in parallel into their own buffers, joined in block order.
+  constexpr std::size_t kBlock = 2048;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::uint64_t>> found(blocks);
   std::vector<std::uint32_t> offsets(n + 1, 0), cand_mesh, cand_tri;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    const auto it = grid.find(cell_key(static_cast<std::int64_t>(std::floor(x.x / grid_cell)),
-                                       static_cast<std::int64_t>(std::floor(x.y / grid_cell)),
-                                       static_cast<std::int64_t>(std::floor(x.z / grid_cell))));
-    if (it != grid.end()) {
-      const double r = p.radius[i] + extra_range;
-      for (std::uint64_t code : it->second) {
-        const auto m = static_cast<std::uint32_t>(code >> 32);
-        const auto t = static_cast<std::uint32_t>(code & 0xffffffffu);
-        const MeshBody& body = meshes[m];
-        const TriangleIndices& tri = body.local.triangles[t];
-        const ClosestPoint cp = closest_point_on_triangle(x, body.world[tri[0]], body.world[tri[1]],
-                                                          body.world[tri[2]]);
-        if (norm2(x - cp.point) < r * r) {
-          cand_mesh.push_back(m);
-          cand_tri.push_back(t);
+#pragma omp parallel for schedule(dynamic, 1) if (n > 2 * kBlock)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::vector<std::uint64_t>& out = found[b];
+    const std::size_t end = std::min(n, (b + 1) * kBlock);
+    for (std::size_t i = b * kBlock; i < end; ++i) {
+      const Vec3& x = p.position[i];
+      const std::size_t before = out.size();
+      const std::int64_t c = grid.cell_of(x);
+      if (c >= 0) {
+        const double r = p.radius[i] + extra_range;
+        for (std::uint32_t k = grid.start[static_cast<std::size_t>(c)];
+             k < grid.start[static_cast<std::size_t>(c) + 1]; ++k) {
+          const std::uint64_t code = grid.items[k];
+          const auto m = static_cast<std::uint32_t>(code >> 32);
+          const auto t = static_cast<std::uint32_t>(code & 0xffffffffu);
+          const MeshBody& body = meshes[m];
+          const TriangleIndices& tri = body.local.triangles[t];
+          const ClosestPoint cp = closest_point_on_triangle(x, body.world[tri[0]],
+                                                            body.world[tri[1]], body.world[tri[2]]);
+          if (norm2(x - cp.point) < r * r) out.push_back(code);
         }
       }
+      offsets[i + 1] = static_cast<std::uint32_t>(out.size() - before);
     }
-    offsets[i + 1] = static_cast<std::uint32_t>(cand_mesh.size());
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+  cand_mesh.reserve(offsets[n]);
+  cand_tri.reserve(offsets[n]);
+  for (const std::vector<std::uint64_t>& block : found) {
+    for (std::uint64_t code : block) {
+      cand_mesh.push_back(static_cast<std::uint32_t>(code >> 32));
+      cand_tri.push_back(static_cast<std::uint32_t>(code & 0xffffffffu));
+    }
   }
 
   // Slots: particles with candidates get kSlots, carrying what they had at the last build.

@@ -2,7 +2,7 @@
 // Particle-triangle contacts with the same contact law as particle-particle (the tool is a body
 // with R = infinity, m = infinity, moving with its prescribed velocity).
 //
-// Candidates: at each neighbour rebuild the triangles of every mesh are binned into a hash grid
+// Candidates: at each neighbour rebuild the triangles of every mesh are binned into a dense grid
 // of cells one contact range wide (each triangle in every cell its expanded box touches), and
 // each particle keeps the triangles of its own cell that are within its range. The cost grows
 // with the triangles near particles, not with the triangles of the mesh.
@@ -16,9 +16,9 @@
 // History: each particle near a mesh has kSlots slots (mesh, normal, contact history). A new
 // contact takes the history of the slot of the same mesh whose normal is closest (within 60
 // degrees), so a sphere rolling from one triangle to the next keeps its tangential spring.
+#include <array>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "contact/contact_history.hpp"
@@ -76,8 +76,19 @@ class MeshContacts {
   std::vector<std::int32_t> slot_base_;  // per particle: first of its kSlots slots, or -1
   std::vector<MeshContactSlot> slots_;
   std::vector<std::vector<Vec3>> world_at_build_;
-  // The triangle grid, kept while no mesh moves (static funnels, bins).
-  std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> grid_;
+  // The triangle grid, kept while no mesh moves (static funnels, bins): a dense grid over the
+  // meshes' grown bounding box; items are (mesh << 32 | triangle) codes in CSR form.
+  struct TriangleGrid {
+    Vec3 origin;
+    double size = 1.0;
+    std::array<std::int64_t, 3> dims{0, 0, 0};
+    std::vector<std::uint32_t> start{0};
+    std::vector<std::uint64_t> items;
+    /// Index of the cell holding x, or -1 outside the grid.
+    std::int64_t cell_of(const Vec3& x) const;
+  };
+  void build_triangle_grid(const std::vector<MeshBody>& meshes, double cell);
+  TriangleGrid grid_;
   double grid_cell_ = 0.0;
   bool grid_valid_ = false;
 };

@@ -17,6 +17,26 @@ namespace {
 constexpr std::size_t kWallBlock = 1024;
 // Below this many particles a parallel region costs more than it saves.
 constexpr std::size_t kParallelMinimum = 2048;
+
+/// The two largest of a set of values (an OpenMP reduction: the result does not depend on the
+/// order, so neither on the thread count).
+struct TopTwo {
+  double first = 0.0, second = 0.0;
+  void add(double v) {
+    if (v > first) {
+      second = first;
+      first = v;
+    } else if (v > second) {
+      second = v;
+    }
+  }
+  void merge(const TopTwo& o) {
+    add(o.first);
+    add(o.second);
+  }
+};
+#pragma omp declare reduction(top_two:TopTwo \
+                              : omp_out.merge(omp_in)) initializer(omp_priv = TopTwo{})
 }  // namespace
 
 Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<PlaneWall> walls,
@@ -40,11 +60,30 @@ void Simulation::initialize() {
   double r_min = INFINITY;
   for (double r : particles_.radius) r_min = std::min(r_min, r);
   for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
-  skin_ = settings_.skin > 0.0 ? settings_.skin : (std::isfinite(r_min) ? 0.2 * r_min : 1e-4);
+  r_min_ = std::isfinite(r_min) ? r_min : 5e-4;
+  skin_ = settings_.skin > 0.0 ? settings_.skin : kSkinFloor * r_min_;
   initialized_ = true;
   if (!factories_.empty()) insert_due_particles();
   rebuild();
   compute_forces(0.0, false);  // initial forces; contact history is not advanced
+}
+
+double Simulation::adaptive_skin() const {
+  // A list should last about kListSteps steps at the fastest particle's speed: under the
+  // two-largest-displacements criterion two particles closing at v_max use the skin up in
+  // skin / (2 v_max dt) steps. Between the floor (a resting bed keeps a short list) and the
+  // ceiling (a list much longer than the contacts costs more in the pair loop than it saves),
+  // both fractions of the smallest radius. Measured on the funnel (docs/performance.md): a
+  // fixed 0.16 mm skin rebuilt every 2.3 steps; 0.7-1.5 mm gave the shortest wall time.
+  constexpr double kListSteps = 8.0;
+  const Particles& p = particles_;
+  const std::size_t n = p.size();
+  double v2 = 0.0;
+#pragma omp parallel for reduction(max : v2) schedule(static) if (n > kParallelMinimum)
+  for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.velocity[i]));
+  const double floor = kSkinFloor * r_min_, ceiling = kSkinCeiling * r_min_;
+  const double wanted = 2.0 * std::sqrt(v2) * settings_.time_step * kListSteps;
+  return std::clamp(std::isfinite(wanted) ? wanted : ceiling, floor, ceiling);
 }
 
 void Simulation::check_finite(double worst_displacement2) const {
@@ -72,6 +111,7 @@ void Simulation::rebuild() {
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
+  if (settings_.skin <= 0.0) skin_ = adaptive_skin();
   const double extra = skin_ + cohesive_gap_bound_;
   const double cell_size = 2.0 * r_max + extra;
   const bool sort =
@@ -257,24 +297,26 @@ void Simulation::step() {
   const std::size_t n = particles_.size();
   const Vec3 g = settings_.gravity;
   Particles& p = particles_;
-  double worst = 0.0;  // largest squared displacement since the last rebuild
+  // The two largest squared displacements since the last rebuild: a pair left out of the list
+  // can come into range only once its two particles together moved more than the skin.
+  TopTwo moved;
   {
     ScopedPhase phase(timers_.integrate);
     const Vec3* x0 = reference_position_.data();
-#pragma omp parallel for reduction(max : worst) schedule(static) if (n > kParallelMinimum)
+#pragma omp parallel for reduction(top_two : moved) schedule(static) if (n > kParallelMinimum)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
       p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
       p.position[i] += dt * p.velocity[i];
       const double d2 = norm2(p.position[i] - x0[i]);
       // NaN compares false: map it above any real value so a broken state cannot hide.
-      worst = std::max(worst, d2 <= 1e300 ? d2 : 1e301);
+      moved.add(d2 <= 1e300 ? d2 : 1e301);
     }
   }
   time_ += dt;
   ++step_;
-  check_finite(worst);
-  // Particle and tool each may move skin/2 before a pair at the cutoff could touch.
+  check_finite(moved.first);
+  // Likewise a tool and a particle together may move the skin before they could touch.
   double tool_moved = 0.0;
   if (!meshes_.empty()) {
     for (MeshBody& body : meshes_) {
@@ -282,9 +324,10 @@ void Simulation::step() {
     }
     tool_moved = mesh_contacts_.max_mesh_displacement(meshes_);
   }
+  const double first = std::sqrt(moved.first), second = std::sqrt(moved.second);
   // Without particles a moving tool has nothing to find (and the skin may still be zero).
-  const bool tool_rebuild = tool_moved > 0.5 * skin_ && n > 0;
-  if (pending_insertions_ || worst > 0.25 * skin_ * skin_ || tool_rebuild) rebuild();
+  const bool tool_rebuild = n > 0 && tool_moved + first > skin_;
+  if (pending_insertions_ || first + second > skin_ || tool_rebuild) rebuild();
   compute_forces(dt, true);
 }
 
@@ -396,8 +439,13 @@ void Simulation::restore_state(SimulationState state) {
   for (std::size_t k = 0; k < factories_.size(); ++k) factories_[k].restore(state.factories[k]);
   for (MeshBody& body : meshes_) body.place(time_);
   mesh_contacts_.restore(std::move(state.mesh_contacts), meshes_);
-  double r_max = 0.0;
-  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  double r_max = 0.0, r_min = INFINITY;
+  for (double r : particles_.radius) {
+    r_max = std::max(r_max, r);
+    r_min = std::min(r_min, r);
+  }
+  for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
+  r_min_ = std::isfinite(r_min) ? r_min : 5e-4;
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.assign(pairs, Vec3{});

@@ -45,7 +45,7 @@ struct Wrench {
 struct SimulationSettings {
   double time_step = 1e-6;    ///< s
   Vec3 gravity{0, 0, -9.81};  ///< m/s^2
-  double skin = 0.0;          ///< neighbour skin (m); 0 = 20 % of the smallest radius
+  double skin = 0.0;          ///< neighbour skin (m); 0 = adaptive, 20-100 % of the smallest radius
   int sort_every = 20;        ///< spatially sort particles every this many rebuilds
 };
 
@@ -82,6 +82,8 @@ class Simulation {
   std::int64_t step_index() const { return step_; }
   const SimulationSettings& settings() const { return settings_; }
   double skin() const { return skin_; }
+  /// Bounds of the adaptive skin, as fractions of the smallest particle radius.
+  static constexpr double kSkinFloor = 0.2, kSkinCeiling = 1.0;
   const Particles& particles() const { return particles_; }
   Particles& particles() { return particles_; }
   const MaterialTable& materials() const { return materials_; }
@@ -107,6 +109,9 @@ class Simulation {
 
  private:
   void rebuild();
+  /// The skin for the next list when the scene sets none: long enough for about eight steps
+  /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
+  double adaptive_skin() const;
   void insert_due_particles();
   bool clear_of_tools(const Vec3& x, double r) const;
   void check_finite(double worst_displacement2) const;
@@ -127,6 +132,7 @@ class Simulation {
   PhaseTimers timers_;
 
   double skin_ = 0.0;
+  double r_min_ = 5e-4;  // smallest particle radius, present or to come (m)
   double time_ = 0.0;
   std::int64_t step_ = 0;
   bool initialized_ = false;

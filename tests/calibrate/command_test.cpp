@@ -60,12 +60,21 @@ Result* CalibrateCommand::first_ = nullptr;
 TEST_F(CalibrateCommand, WritesTheReportTheRecordsAndTheFigures) {
   ASSERT_EQ(first_->code, 0) << first_->out;
   const fs::path cal = *dir_ / "cal";
-  for (const char* f : {"report.md", "report.html", "calibration.json", "plan.json",
-                        "calibration.yaml", "base-scene.yaml", "screening/design.csv",
-                        "rsm/design.csv", "figures/pareto.png", "figures/contour_X1_X2.png",
-                        "figures/predicted_vs_measured.png", "figures/confirmation_pile.png"}) {
+  for (const char* f :
+       {"report.md", "report.html", "calibration.json", "plan.json", "calibration.yaml",
+        "base-scene.yaml", "screening/design.csv", "rsm/design.csv", "figures/pareto.png",
+        "figures/predicted_vs_measured.png", "figures/confirmation_pile.png"}) {
     EXPECT_TRUE(fs::exists(cal / f)) << f;
   }
+  // Which two factors the screening picks is physics (it changed when the JKR friction load
+  // did); that their contour is drawn and linked is not.
+  const nlohmann::json chosen = json(cal)["rsm"]["factors"];
+  ASSERT_EQ(chosen.size(), 2u);
+  const auto name = [](const nlohmann::json& f) {
+    return f.is_string() ? f.get<std::string>() : f.at("name").get<std::string>();
+  };
+  const std::string contour = "figures/contour_" + name(chosen[0]) + "_" + name(chosen[1]) + ".png";
+  EXPECT_TRUE(fs::exists(cal / contour)) << contour;
   for (int n = 1; n <= 8; ++n) {
     const fs::path p = cal / "screening" / ("point-0" + std::to_string(n));
     EXPECT_TRUE(fs::exists(p / "point.json")) << p;
@@ -80,7 +89,7 @@ TEST_F(CalibrateCommand, WritesTheReportTheRecordsAndTheFigures) {
   EXPECT_NE(first_->out.find("report: "), std::string::npos);
   const std::string report = test::read_text(cal / "report.md");
   EXPECT_NE(report.find("![The confirmed pile"), std::string::npos);
-  EXPECT_NE(report.find("figures/contour_X1_X2.png"), std::string::npos);
+  EXPECT_NE(report.find(contour), std::string::npos);
 }
 
 TEST_F(CalibrateCommand, SecondInvocationRunsNothingAndADeletedPointRunsAlone) {
