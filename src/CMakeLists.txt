@@ -55,6 +55,7 @@ target_link_libraries(clod_holeform PUBLIC clod_io clod_analysis nlohmann_json::
 add_library(clod_app STATIC
   app/clog_monitor.cpp
   app/cmd_repose.cpp
+  app/cmd_density.cpp
   app/cmd_run.cpp
   app/cmd_shape.cpp
   app/progress.cpp

@@ -3,6 +3,7 @@
 # `clod repose` (src/app/cmd_repose.cpp) reads particles.csv and calls it. The clog window
 # (has a funnel stopped discharging?) is `clod run`'s simulation.stop.clog.
 add_library(clod_analysis STATIC
+  bulk_density.cpp
   clog_window.cpp
   hole_metrics.cpp
   repose_angle.cpp

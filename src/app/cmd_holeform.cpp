@@ -13,9 +13,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/bulk_density.hpp"
 #include "analysis/hole_metrics.hpp"
 #include "app/cmd_report.hpp"
 #include "holeform/experiment.hpp"
@@ -24,6 +26,7 @@
 #include "io/atomic_file.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
+#include "io/scene_spec.hpp"
 #include "io/tool_scripts.hpp"
 #include "version.hpp"
 
@@ -77,6 +80,19 @@ void run_clod(const std::string& scene, const fs::path& out, int threads, const 
   std::fflush(stdout);
 }
 
+// The bed's bulk density, with each particle's density from the bed scene's materials.
+BulkDensity bed_bulk_density(const std::string& bed_scene, const std::vector<CsvParticle>& rows) {
+  std::map<std::string, double> density_of;
+  for (const Material& m : load_scene(bed_scene).materials) density_of[m.name] = m.density;
+  std::vector<DensitySphere> spheres;
+  spheres.reserve(rows.size());
+  for (const CsvParticle& r : rows) {
+    const auto it = density_of.find(r.material);
+    spheres.push_back({r.position, r.radius, it == density_of.end() ? 0.0 : it->second});
+  }
+  return measure_bulk_density(spheres);
+}
+
 std::vector<BedParticle> to_bed(const std::vector<CsvParticle>& rows) {
   std::vector<BedParticle> bed;
   bed.reserve(rows.size());
@@ -110,8 +126,10 @@ int run_holeform(const HoleformArgs& a) {
     }
   }
   BedInfo bed = describe_bed(x.bed_scene, bed_csv);
-  const std::vector<BedParticle> settled = to_bed(read_particle_csv_last_time(bed.csv));
+  const std::vector<CsvParticle> bed_rows = read_particle_csv_last_time(bed.csv);
+  const std::vector<BedParticle> settled = to_bed(bed_rows);
   bed.surface = bed_surface_height(settled);
+  const BulkDensity density = bed_bulk_density(x.bed_scene, bed_rows);
   const Vec3 hole{0.5 * (bed.bin_min.x + bed.bin_max.x), 0.5 * (bed.bin_min.y + bed.bin_max.y),
                   bed.surface};
   SeederLayout layout;
@@ -133,7 +151,15 @@ int run_holeform(const HoleformArgs& a) {
   all["bed"] = {{"scene", x.bed_scene},
                 {"csv", bed.csv},
                 {"particles", settled.size()},
-                {"surface", bed.surface}};
+                {"surface", bed.surface},
+                {"bulk_density", density.bulk_density},
+                {"solid_fraction", density.solid_fraction},
+                {"particle_density", density.particle_density},
+                {"study_field_density", 1370.0}};
+  std::printf(
+      "  bed bulk density %.0f kg/m^3 (solid fraction %.3f of %.0f kg/m^3 particles; the study's "
+      "field soil: 1370 kg/m^3)\n",
+      density.bulk_density, density.solid_fraction, density.particle_density);
   all["layout"] = {{"root_radius", layout.root_radius},
                    {"rolling_radius", layout.rolling_radius},
                    {"omega", layout.omega},

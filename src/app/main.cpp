@@ -5,6 +5,7 @@
 
 #include "app/cmd_holeform.hpp"
 #include "app/cmd_report.hpp"
+#include "app/cmd_density.hpp"
 #include "app/cmd_repose.hpp"
 #include "app/cmd_shape.hpp"
 #include "app/commands.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   clod::register_validate_command(app);
   clod::register_shape_command(app);
   clod::register_repose_command(app);
+  clod::register_density_command(app);
   clod::register_holeform_command(app);
   clod::register_report_command(app);
 #ifdef CLOD_HAVE_DOE

@@ -253,9 +253,16 @@ CalibrationConfig parse_calibration(const std::string& text, const std::string& 
   }
   if (top.has("scale")) {
     const YamlReader s = top.child("scale");
-    s.allow_only({"mass", "radius"});
+    s.allow_only({"mass", "radius", "cohesion"});
     c.scale.mass = s.positive("mass", 1.0);
     c.scale.radius = s.positive("radius", 1.0);
+    const std::string cohesion = s.text("cohesion", "bond");
+    if (cohesion != "bond" && cohesion != "none") {
+      s.fail("cohesion", "'" + cohesion +
+                             "': use bond (surface energy x radius^2, the pull-off force keeps its "
+                             "ratio to the weight) or none (surface energies as given)");
+    }
+    c.scale.keep_bond_number = cohesion == "bond";
     if (c.scale.mass > 1.0)
       s.fail("mass", "is the fraction of the scene's mass to pour, in (0, 1]");
   }
@@ -279,7 +286,8 @@ CalibrationConfig parse_calibration(const std::string& text, const std::string& 
   c.base_seed = base.simulation.seed;
   const YAML::Node scene_tree = YAML::Load(base.resolved);
   try {
-    c.scale_set = scale_overrides(scene_tree, c.scale.mass, c.scale.radius);
+    c.scale_set =
+        scale_overrides(scene_tree, c.scale.mass, c.scale.radius, c.scale.surface_energy_factor());
   } catch (const std::invalid_argument& e) {
     top.fail("scale", c.scene + ": " + e.what());
   }

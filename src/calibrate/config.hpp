@@ -54,6 +54,12 @@ struct TargetConfig {
 struct ScaleConfig {
   double mass = 1.0;    ///< fraction of every factory's mass (or count)
   double radius = 1.0;  ///< factor on every factory's particle radius
+  /// true ("bond", the default): every JKR surface energy, the scene's and the factors', is
+  /// multiplied by radius^2, so that the pull-off force (~ gamma R) keeps its ratio to the weight
+  /// (~ R^3); factor levels stay full-scale values. false ("none"): surface energies as given.
+  bool keep_bond_number = true;
+  /// The factor on surface energies that follows (1 at full scale or with "none").
+  double surface_energy_factor() const { return keep_bond_number ? radius * radius : 1.0; }
 };
 
 struct CalibrationConfig {

@@ -31,7 +31,10 @@ PlannedPoint make_point(const CalibrationConfig& c, const std::string& stage, in
   for (std::size_t f = 0; f < c.factors.size(); ++f) {
     p.values.emplace_back(c.factors[f].name, values[f]);
     for (const std::string& key : c.factors[f].keys) {
-      p.overrides.push_back(key + "=" + format_value(values[f]));
+      // Surface energies are full-scale values; a scaled test applies them x radius^2.
+      const bool gamma = key.ends_with(".surface_energy");
+      const double v = gamma ? values[f] * c.scale.surface_energy_factor() : values[f];
+      p.overrides.push_back(key + "=" + format_value(v));
     }
   }
   p.seed = point_seed(c, stage_index, number);
@@ -150,7 +153,10 @@ nlohmann::ordered_json factor_inputs(const CalibrationConfig& c) {
 nlohmann::ordered_json screening_inputs(const CalibrationConfig& c) {
   return {{"scene_digest", "fnv1a64:" + fnv1a_digest(c.scene_text)},
           {"set", c.set},
-          {"scale", {{"mass", c.scale.mass}, {"radius", c.scale.radius}}},
+          {"scale",
+           {{"mass", c.scale.mass},
+            {"radius", c.scale.radius},
+            {"cohesion", c.scale.keep_bond_number ? "bond" : "none"}}},
           {"seeds", c.vary_seeds ? "vary" : "same"},
           {"factors", factor_inputs(c)},
           {"runs", c.screening.runs}};

@@ -94,33 +94,36 @@ json calibration_json(const CalibrationState& s) {
                        {"high", f.high},
                        {"fixed", f.fixed}});
   }
-  json j = {
-      {"clod_version", kVersion},
-      {"git_revision", kGitRevision},
-      {"calibration_file", c.file},
-      {"scene", c.scene},
-      {"scene_digest", "fnv1a64:" + fnv1a_digest(c.scene_text)},
-      {"run",
-       {{"out", s.info.out},
-        {"jobs", s.info.jobs},
-        {"threads_per_run", s.info.threads_per_run},
-        {"ranks", s.info.ranks},
-        {"started", s.info.started},
-        {"finished", s.info.finished},
-        {"wall_seconds", s.info.wall_seconds}}},
-      {"scale", {{"mass", c.scale.mass}, {"radius", c.scale.radius}, {"overrides", c.scale_set}}},
-      {"set", c.set},
-      {"seeds", c.vary_seeds ? "vary" : "same"},
-      {"factors", factors},
-      {"target", {{"angle", c.target.angle}, {"tolerance", c.target.tolerance}}},
-      {"measure",
-       {{"directions", c.measure.directions},
-        {"fit_range", {c.measure.fit_low, c.measure.fit_high}},
-        {"first_azimuth", c.measure.first_azimuth_deg},
-        {"apex_fraction", c.measure.apex_fraction}}},
-      {"stopped", s.stopped.empty() ? json() : json(s.stopped)},
-      {"figures", s.figures},
-      {"notes", s.notes}};
+  json j = {{"clod_version", kVersion},
+            {"git_revision", kGitRevision},
+            {"calibration_file", c.file},
+            {"scene", c.scene},
+            {"scene_digest", "fnv1a64:" + fnv1a_digest(c.scene_text)},
+            {"run",
+             {{"out", s.info.out},
+              {"jobs", s.info.jobs},
+              {"threads_per_run", s.info.threads_per_run},
+              {"ranks", s.info.ranks},
+              {"started", s.info.started},
+              {"finished", s.info.finished},
+              {"wall_seconds", s.info.wall_seconds}}},
+            {"scale",
+             {{"mass", c.scale.mass},
+              {"radius", c.scale.radius},
+              {"cohesion", c.scale.keep_bond_number ? "bond" : "none"},
+              {"overrides", c.scale_set}}},
+            {"set", c.set},
+            {"seeds", c.vary_seeds ? "vary" : "same"},
+            {"factors", factors},
+            {"target", {{"angle", c.target.angle}, {"tolerance", c.target.tolerance}}},
+            {"measure",
+             {{"directions", c.measure.directions},
+              {"fit_range", {c.measure.fit_low, c.measure.fit_high}},
+              {"first_azimuth", c.measure.first_azimuth_deg},
+              {"apex_fraction", c.measure.apex_fraction}}},
+            {"stopped", s.stopped.empty() ? json() : json(s.stopped)},
+            {"figures", s.figures},
+            {"notes", s.notes}};
 
   json screening = {{"runs", s.screening_plan.points.size()},
                     {"factors", s.screening_plan.factors},
@@ -300,10 +303,17 @@ std::string report_markdown(const CalibrationState& s) {
   } else {
     md << "**Scale: " << doe::format_general(c.scale.mass, 4) << " of the scene's poured mass, "
        << doe::format_general(c.scale.radius, 4) << " × its particle radius** (`"
-       << join(c.scale_set, "`, `")
-       << "`). A smaller pile of larger particles is cheaper but not the study's test: cohesion "
-          "matters less against the weight of a larger particle, and the angle and the factor "
-          "effects differ from a full-scale calibration's.\n\n";
+       << join(c.scale_set, "`, `") << "`). "
+       << (c.scale.keep_bond_number && c.scale.radius != 1.0
+               ? "Surface energies (the scene's and the factors') are applied x " +
+                     doe::format_general(c.scale.surface_energy_factor(), 4) +
+                     " (radius^2), so that the JKR pull-off force keeps its ratio to the "
+                     "weight; the factor levels reported are full-scale values. "
+               : std::string("Surface energies are as given: cohesion matters less against "
+                             "the weight of a larger particle. "))
+       << "A smaller pile of larger particles is cheaper but not the study's test; how far its "
+          "angle differs from the full-scale one is measured, not assumed "
+          "(docs/results/repose-at-optimum.md).\n\n";
   }
   if (!c.set.empty()) md << "Every run also sets: `" << join(c.set, "`, `") << "`.\n\n";
   if (!s.stopped.empty())

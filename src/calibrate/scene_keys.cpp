@@ -94,9 +94,19 @@ void scale_radius(const YAML::Node& radius, const std::string& prefix, double fa
 
 }  // namespace
 
-std::vector<std::string> scale_overrides(const YAML::Node& root, double mass, double radius) {
+std::vector<std::string> scale_overrides(const YAML::Node& root, double mass, double radius,
+                                         double surface_energy) {
   std::vector<std::string> out;
   if (mass == 1.0 && radius == 1.0) return out;
+  const YAML::Node interactions = root["interactions"];
+  for (std::size_t k = 0;
+       surface_energy != 1.0 && interactions.IsSequence() && k < interactions.size(); ++k) {
+    const YAML::Node gamma = interactions[k]["surface_energy"];
+    if (gamma.IsDefined() && gamma.as<double>() > 0.0) {
+      out.push_back("interactions." + std::to_string(k) +
+                    ".surface_energy=" + format_value(gamma.as<double>() * surface_energy));
+    }
+  }
   const YAML::Node factories = root["factories"];
   bool scaled = false;
   for (std::size_t k = 0; factories.IsSequence() && k < factories.size(); ++k) {

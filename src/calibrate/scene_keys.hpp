@@ -18,7 +18,8 @@ std::string missing_path(const YAML::Node& root, const std::string& path);
 /// volume_factor; min/max of uniform; mean, std, min, max of normal; mean, min, max of
 /// lognormal; the class diameters of sieve). Empty for 1 and 1; throws std::invalid_argument
 /// when the scene has no factory to scale.
-std::vector<std::string> scale_overrides(const YAML::Node& root, double mass, double radius);
+std::vector<std::string> scale_overrides(const YAML::Node& root, double mass, double radius,
+                                         double surface_energy = 1.0);
 
 /// A number as --set writes it: the shortest text that reads back to the same double.
 std::string format_value(double v);

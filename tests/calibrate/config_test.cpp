@@ -2,10 +2,14 @@
 // mistake is refused before anything runs, naming the file, the line, the key and the fix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <regex>
 #include <string>
 
 #include "calibrate/config.hpp"
+#include "calibrate/plan.hpp"
 #include "io/scene_error.hpp"
 #include "test_files.hpp"
 
@@ -58,12 +62,45 @@ TEST(CalibrationConfig, StudyFileHasTheStudysFactorsAndDesigns) {
 TEST(CalibrationConfig, DemoFileScalesMassAndRadiusOfTheFactory) {
   const CalibrationConfig c =
       load_calibration(std::string(CLOD_SOURCE_DIR) + "/scenes/calibration/demo.yaml");
-  EXPECT_EQ(c.scale_set, std::vector<std::string>{"factories.0.radius.nominal=0.002"});
+  // Twice the radius: the soil-soil surface energy x 4 (bond number kept); soil-steel has none.
+  EXPECT_EQ(c.scale_set, (std::vector<std::string>{"interactions.0.surface_energy=0.56",
+                                                   "factories.0.radius.nominal=0.002"}));
   // --scale replaces the file's mass fraction.
   const CalibrationConfig d =
       load_calibration(std::string(CLOD_SOURCE_DIR) + "/scenes/calibration/demo.yaml", 0.25);
-  EXPECT_EQ(d.scale_set, (std::vector<std::string>{"factories.0.mass=0.05",
-                                                   "factories.0.radius.nominal=0.002"}));
+  EXPECT_EQ(d.scale_set,
+            (std::vector<std::string>{"interactions.0.surface_energy=0.56", "factories.0.mass=0.05",
+                                      "factories.0.radius.nominal=0.002"}));
+}
+
+TEST(CalibrationConfig, ScaledRadiusAppliesSurfaceEnergyLevelsTimesRadiusSquared) {
+  Scratch dir("scale-bond");
+  const auto plan_overrides = [&](const std::string& scale) {
+    const CalibrationConfig c =
+        load_calibration(dir.write("cal.yaml", study_like_calibration(scale)));
+    return std::make_pair(c.scale_set, screening_plan(c).points.front().overrides);
+  };
+  // tiny_pile.yaml: 1.5 mm particles, gamma 0.02 on both pairs. Radius x 2 -> gamma x 4.
+  const auto [bond_set, bond] = plan_overrides("scale: {radius: 2}\n");
+  EXPECT_NE(std::find(bond_set.begin(), bond_set.end(), "interactions.0.surface_energy=0.08"),
+            bond_set.end());
+  // The first Plackett-Burman run has X7 at a level, 0.05 or 0.35: applied x 4. (The last
+  // override of a key is the one that counts.)
+  const auto gamma_of = [](const std::vector<std::string>& v) {
+    double g = -1.0;
+    for (const std::string& o : v) {
+      if (o.starts_with("interactions.0.surface_energy=")) g = std::stod(o.substr(o.find('=') + 1));
+    }
+    return g;
+  };
+  const double level = gamma_of(bond) / 4.0;
+  EXPECT_TRUE(std::fabs(level - 0.05) < 1e-12 || std::fabs(level - 0.35) < 1e-12) << level;
+  const auto [none_set, none] = plan_overrides("scale: {radius: 2, cohesion: none}\n");
+  EXPECT_NEAR(gamma_of(none), level, 1e-12);
+  for (const std::string& o : none_set) EXPECT_EQ(o.find("surface_energy"), std::string::npos);
+  EXPECT_NE(error_of(study_like_calibration("scale: {radius: 2, cohesion: weight}\n"))
+                .find("scale.cohesion: 'weight': use bond"),
+            std::string::npos);
 }
 
 TEST(CalibrationConfig, UnknownKeyIsNamedWithASuggestion) {

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The study's funnel test (scenes/funnel_repose.yaml, Section 2.7) at its calibrated optimum, run
+# to rest for several seeds; each finished pile is measured in 4 and 36 directions and its small
+# record committed under docs/results/repose-at-optimum/, so a later session continues where this
+# one stopped (a seed whose record exists is not run again).
+#   tools/repose_at_optimum.sh [--reading steel0|steel014] [--threads N] SEED...
+# steel0 (default): no cohesion on soil-steel (the study's JKR is between soil particles);
+# steel014: gamma = 0.14 J/m^2 on soil-steel too (the other reading).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+reading=steel0 threads=2 seeds=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --reading) reading=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    *) seeds+=("$1"); shift ;;
+  esac
+done
+[ ${#seeds[@]} -gt 0 ] || seeds=(7 8 9)
+extra=()
+[ "$reading" = steel014 ] && extra+=(--set interactions.1.surface_energy=0.14)
+records=docs/results/repose-at-optimum
+mkdir -p "$records" runs/repose-at-optimum
+for seed in "${seeds[@]}"; do
+  record=$records/$reading-seed$seed.json
+  if [ -f "$record" ]; then echo "seed $seed ($reading): recorded in $record"; continue; fi
+  out=runs/repose-at-optimum/$reading-seed$seed
+  rm -rf "$out"
+  start=$(date +%s)
+  build/clod run scenes/funnel_repose.yaml --out "$out" --threads "$threads" \
+    --set simulation.seed="$seed" --set output.vtk=false --set output.interval=0.5 "${extra[@]}" \
+    > "$out.log" 2>&1 || { echo "seed $seed: run failed, see $out.log"; tail -3 "$out.log"; continue; }
+  wall=$(( $(date +%s) - start ))
+  build/clod repose "$out" --json > "$out/repose4.json"
+  build/clod repose "$out" --json --directions 36 > "$out/repose36.json"
+  build/clod repose "$out" --plot "$records/$reading-seed$seed.png" > /dev/null
+  /usr/bin/python3 - "$out" "$record" "$seed" "$reading" "$wall" "$threads" <<'PY'
+import json, sys
+out, record, seed, reading, wall, threads = sys.argv[1:]
+run = json.load(open(f"{out}/run.json"))
+r4 = json.load(open(f"{out}/repose4.json"))
+r36 = json.load(open(f"{out}/repose36.json"))
+keep = lambda r: {k: r[k] for k in r if k in ("mean_angle", "angles", "spread", "min_angle", "max_angle", "azimuths", "pile_height", "pile_radius", "particles_used", "particles_ignored")}
+json.dump({
+    "seed": int(seed), "reading": reading, "threads": int(threads), "wall_seconds": int(wall),
+    "git_revision": run.get("git_revision"), "scene_digest": run.get("scene_digest"),
+    "stop_reason": run.get("stop_reason"), "end_time": run["final"]["time"],
+    "steps": run["final"]["steps"], "particles": run["final"]["particle_count"],
+    "neighbor_builds": run["final"]["neighbor_builds"], "phase_seconds": run.get("phase_seconds"),
+    "clog": run.get("clog"), "directions4": keep(r4), "directions36": keep(r36),
+}, open(record, "w"), indent=1)
+print(f"seed {seed} ({reading}): {r4['mean_angle']:.2f} deg in 4 directions, "
+      f"{r36['mean_angle']:.2f} in 36, {wall} s")
+PY
+done
