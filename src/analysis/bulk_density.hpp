@@ -19,7 +19,8 @@ struct DensitySphere {
 };
 
 struct BulkDensityOptions {
-  /// Horizontal margin from the bed's extent to the sample (m); default 5 mean diameters.
+  /// Horizontal margin from the bed's extent to the sample (m); default 5 mean diameters, or a
+  /// fifth of the bed's narrower side if that is less.
   std::optional<double> margin;
   /// Floor of the slab (m); default the lowest sphere bottom.
   std::optional<double> floor;

@@ -101,7 +101,8 @@ void register_density_command(CLI::App& app) {
   cmd->add_option("path", a->path, "Run folder (its particles.csv and scene.yaml) or a CSV file")
       ->required();
   cmd->add_option("--margin", a->margin,
-                  "Distance kept from the bed's sides [m]; default 5 mean diameters");
+                  "Distance kept from the bed's sides [m]; default 5 mean diameters (at most a "
+                  "fifth of the narrower side)");
   cmd->add_option("--depth-fraction", a->depth_fraction,
                   "Sample depth as a fraction of the surface height above the floor");
   cmd->add_option("--particle-density", a->particle_density,

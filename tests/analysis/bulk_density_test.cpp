@@ -51,10 +51,13 @@ TEST(BulkDensity, SlabThroughSphereCentresStillCountsExactly) {
   EXPECT_NEAR(measure_bulk_density(bed, o).solid_fraction, M_PI / 6, 1e-9);
 }
 
-TEST(BulkDensity, ATooSmallBedNamesTheMargin) {
+TEST(BulkDensity, ATooLargeMarginIsNamed) {
   const auto bed = cubic_bed(4, 2, 1e-3, 2600);
+  EXPECT_GT(measure_bulk_density(bed).bulk_density, 0.0) << "the default margin fits small beds";
+  BulkDensityOptions o;
+  o.margin = 5e-3;  // the bed spans 6 mm between centres
   try {
-    measure_bulk_density(bed);
+    measure_bulk_density(bed, o);
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--margin"), std::string::npos) << e.what();
