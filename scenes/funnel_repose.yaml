@@ -25,19 +25,24 @@ domain:
   max: [0.25, 0.25, 0.30]
 materials:
   soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
-  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}
+  steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}    # the plate
+  funnel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}   # the funnel, also steel
 interactions:
   - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.14}
   # Soil-steel has no cohesion: the study's JKR (X7) is the soil-soil surface energy (Section 2.6,
-  # "between soil particles"). The other reading is surface_energy: 0.14 here too.
+  # "between soil particles"). The other readings: surface_energy 0.14 on the plate (entry 1), on
+  # the funnel (entry 2), or both. The plate and the funnel are separate entries with the same
+  # values (the study's "soil-to-steel plate" X4-X6) so that each can be set alone.
   - {materials: [soil, steel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.0}
+  - {materials: [soil, funnel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.0}
+  - {materials: [steel, funnel], restitution: 0.5, static_friction: 0.3}   # never in contact
 walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}   # the plate
 meshes:
   - name: funnel
     shape: {kind: funnel, top_diameter: 0.140, bottom_diameter: 0.026, height: 0.125}
     translate: [0, 0, 0.15]          # outlet 15 cm above the plate
-    material: steel
+    material: funnel
 factories:
   - name: pour
     region: {disc: {centre: [0, 0, 0.265], radius: 0.055}}   # a plane inside the funnel's mouth

@@ -1,25 +1,39 @@
 #!/usr/bin/env python3
 """Figures and report of a `clod holeform` folder (called by `clod report DIR`).
 
-Reads DIR/metrics.json and, per device, DIR/DEVICE/{forces,mechanism,section,particles}.csv;
-writes DIR/figures/*.png, DIR/report.md and DIR/report.html. The figures follow the study's
-(Figures 12-16): sections coloured by layer, velocity vectors at the jaw-opening event and as
-the punch leaves the soil, force-time curves and the maximum forces.
+Reads DIR/metrics.json and, per device, DIR/DEVICE/{forces,mechanism,section,particles}.csv,
+seeder.xml and run.json; writes DIR/figures/*.png, DIR/report.md and DIR/report.html. The
+figures follow the study's (Figures 12-16): sections coloured by layer, velocity vectors at the
+jaw-opening event and as the punch leaves the soil, force-time curves and the maximum forces.
+The report's tables use one unit system: mm, mm^2, N, m/s, s (and deg for the jaw). Every path
+it writes is relative to DIR, so the folder can be moved.
 """
-import html
 import json
+import math
 import os
 import sys
+import xml.etree.ElementTree as ElementTree
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.cm import ScalarMappable  # noqa: E402
+from matplotlib.colors import Normalize  # noqa: E402
+
+try:
+    import markdown  # report.html; a hand-written converter broke on captions with "("
+except ImportError:
+    markdown = None
 
 LAYER_COLOURS = {2: "#3b6fd1", 1: "#e07bb5", 0: "#e8c547"}  # upper blue, middle pink, lower yellow
 LAYER_NAMES = {2: "upper", 1: "middle", 0: "lower"}
 DEVICE_COLOURS = {"square": "#c0392b", "cone": "#2980b9", "bionic": "#27ae60"}
+
+# The study's bed (Section 2.9), for the caveats: what a scaled folder differs in.
+STUDY_RADIUS = 1.0e-3  # m, nominal particle radius
+STUDY_BIN = (0.600, 0.150, 0.050)  # m, length (travel), width, depth
 
 
 def read_frames(path, wanted=None):
@@ -70,12 +84,26 @@ def read_mechanism(path, offset):
     return header, data
 
 
-def finish_time_plot(fig, ax, ylabel, figures, made, name, caption):
-    """Labels, legend and grid of a time-series figure; saves it and lists it for the report."""
-    ax.set_xlabel("time (s, study clock)")
-    ax.set_ylabel(ylabel)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
+def happened(t):
+    """An event time, or None for one that did not happen (null, or a negative sentinel)."""
+    return t if t is not None and t >= 0.0 else None
+
+
+def when(t):
+    """A time in s for the tables, "never" for an event that did not happen (not -1.000)."""
+    return "never" if happened(t) is None else f"{t:.3f}"
+
+
+def finish_time_plot(fig, axes, ylabels, figures, made, name, caption):
+    """Labels, legend and grid of a time-series figure (one or more panels sharing the time axis);
+    saves it and lists it for the report."""
+    axes = list(np.atleast_1d(axes))
+    ylabels = [ylabels] if isinstance(ylabels, str) else ylabels
+    for ax, ylabel in zip(axes, ylabels):
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)  # the colours are the same devices in every panel
+    axes[-1].set_xlabel("time (s, study clock)")
     fig.tight_layout()
     fig.savefig(os.path.join(figures, name), dpi=130)
     plt.close(fig)
@@ -83,6 +111,9 @@ def finish_time_plot(fig, ax, ylabel, figures, made, name, caption):
 
 
 def main(folder):
+    if markdown is None:  # fail before the minutes of drawing, not after
+        sys.exit("plot_holeform.py: report.html needs Python's markdown module: install "
+                 "python3-markdown (Debian) for the interpreter that runs this script")
     with open(os.path.join(folder, "metrics.json")) as f:
         metrics = json.load(f)
     # The study's order (square, cone, bionic) first: metrics.json's keys come sorted.
@@ -95,18 +126,27 @@ def main(folder):
     surface = metrics["bed"]["surface"]
     made = []
 
-    # Force-time curves of all devices on one plot (Figure 16's data as curves).
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    # Force-time curves of all devices (Figure 16's data as curves): the resultant, and beside it
+    # the draft (Fx) and vertical (Fz) components, which the resultant alone hides.
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
     for d in devices:
         forces = read_forces(os.path.join(folder, d, "forces.csv"), offset)
         total = forces["punch0"][:, 1:4] + forces["jaw0"][:, 1:4]
+        t = forces["punch0"][:, 0]
         c = DEVICE_COLOURS.get(d, None)
-        ax.plot(forces["punch0"][:, 0], np.linalg.norm(total, axis=1), color=c, label=f"{d}: punch + jaw")
-        ax.plot(forces["jaw0"][:, 0], np.linalg.norm(forces["jaw0"][:, 1:4], axis=1), color=c, ls=":", lw=1,
-                label=f"{d}: jaw")
-    ax.set_title("Soil force on the hole-forming device")
-    finish_time_plot(fig, ax, "resultant soil force (N)", figures, made, "force_time.png",
-                     "Resultant soil force on punch + jaw (solid) and on the jaw (dotted).")
+        axes[0].plot(t, np.linalg.norm(total, axis=1), color=c, label=f"{d}: punch + jaw")
+        axes[0].plot(forces["jaw0"][:, 0], np.linalg.norm(forces["jaw0"][:, 1:4], axis=1), color=c, ls=":",
+                     lw=1, label=f"{d}: jaw")
+        axes[1].plot(t, total[:, 0], color=c, label=d)
+        axes[2].plot(t, total[:, 2], color=c, label=d)
+    for ax in axes[1:]:
+        ax.axhline(0.0, color="k", lw=0.5)
+    axes[0].set_title("Soil force on the hole-forming device")
+    finish_time_plot(fig, axes, ["resultant force (N)", "Fx, along the travel (N)", "Fz, vertical (N)"],
+                     figures, made, "force_time.png",
+                     "Soil force on punch + jaw: resultant (top; dotted: on the jaw alone), horizontal "
+                     "component Fx (middle; negative: against the travel, the draft) and vertical component "
+                     "Fz (bottom; positive: pushing the device up).")
 
     # Maximum forces against the study's.
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -124,7 +164,7 @@ def main(folder):
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "max_force.png"), dpi=130)
     plt.close(fig)
-    made.append(("max_force.png", "Maximum force over the pass, Clod beside the study."))
+    made.append(("max_force.png", "Maximum resultant force (N) over the pass, Clod beside the study."))
 
     # Jaw angle over time with the detected events.
     fig, ax = plt.subplots(figsize=(8, 3.5))
@@ -134,30 +174,29 @@ def main(folder):
         ax.plot(data[:, 0], np.degrees(data[:, q]), color=DEVICE_COLOURS.get(d), label=d)
         jaw = metrics["devices"][d]["jaw"]
         for key, marker in (("opens", "^"), ("closes", "v")):
-            if jaw[key] is not None:
+            if happened(jaw[key]) is not None:
                 ax.plot([jaw[key]], [jaw["open_threshold_deg"]], marker, color=DEVICE_COLOURS.get(d))
     ev = metrics["devices"][devices[0]]["events"]
     for key, label in (("tip_enters_soil", "enters"), ("tip_lowest", "lowest"), ("tip_leaves_soil", "leaves")):
         ax.axvline(ev[key], color="k", lw=0.6, ls="--")
         ax.text(ev[key], ax.get_ylim()[1], label, fontsize=7, rotation=90, va="top")
     finish_time_plot(fig, ax, "jaw opening (deg)", figures, made, "jaw_angle.png",
-                     "Jaw opening angle from the mechanism; triangles: detected opening and closing.")
+                     "Jaw opening angle (deg) from the mechanism; triangles: detected opening and closing.")
 
-    # Sections after the pass coloured by layer (Figures 12 and 13), and velocity maps (14, 15).
+    # Sections after the pass coloured by layer (Figures 12 and 13).
     n = len(devices)
     side, side_axes = plt.subplots(n, 1, figsize=(9, 2.6 * n), squeeze=False)
     top, top_axes = plt.subplots(n, 1, figsize=(9, 2.6 * n), squeeze=False)
-    vel = {}
-    for key in ("at_jaw_open", "at_exit"):
-        vel[key] = plt.subplots(n, 1, figsize=(9, 2.8 * n), squeeze=False)
     hole_x = metrics["layout"]["hole_centre"][0]
     hole_y = metrics["layout"]["hole_centre"][1]
+    setups = {}
     for k, d in enumerate(devices):
         m = metrics["devices"][d]
         path = os.path.join(folder, d, "particles.csv")
         times = frame_times(path)
         frames = read_frames(path, {times[0], times[-1]})
         before, after = frames[times[0]], frames[times[-1]]
+        setups[d] = pass_setup(folder, metrics, d, before)
         half = metrics["devices"][d]["velocity"]["section_half_width"]
         # Side view: the slab |y - y_hole| < half width, final state.
         s = after[np.abs(after[:, 2] - hole_y) < half]
@@ -190,26 +229,6 @@ def main(folder):
         ax.set_aspect("equal")
         ax.set_ylabel("y (mm)")
         ax.set_xlim((hole_x - 0.1) * 1e3, (hole_x + 0.1) * 1e3)
-        # Velocity maps on the section at the two events.
-        section_path = os.path.join(folder, d, "section.csv")
-        stimes = frame_times(section_path)
-        for key in ("at_jaw_open", "at_exit"):
-            want = m["velocity"][key]["time"] - offset
-            nearest = min(stimes, key=lambda v: abs(v - want))
-            fr = read_frames(section_path, {nearest})[nearest]
-            fig_v, axes_v = vel[key]
-            ax = axes_v[k][0]
-            speed = np.linalg.norm(fr[:, 4:7], axis=1)
-            moving = speed > 0.01
-            ax.scatter(fr[:, 1] * 1e3, fr[:, 3] * 1e3, s=1.0, color="#cccccc")
-            q = ax.quiver(fr[moving, 1] * 1e3, fr[moving, 3] * 1e3, fr[moving, 4], fr[moving, 6], speed[moving],
-                          cmap="jet", scale=8.0, width=0.002)
-            fig_v.colorbar(q, ax=ax, label="speed (m/s)")
-            ax.set_title(f"{d}: t = {nearest + offset:.3f} s ({m['velocity'][key]['event']}), max "
-                         f"{m['velocity'][key]['max_speed']:.3f} m/s", fontsize=9)
-            ax.set_aspect("equal")
-            ax.set_ylabel("z (mm)")
-            ax.set_xlim((hole_x - 0.1) * 1e3, (hole_x + 0.1) * 1e3)
     for axes in (side_axes, top_axes):
         axes[-1][0].set_xlabel("x (mm), travel towards +x")
         axes[0][0].legend(loc="upper right", fontsize=7, markerscale=4)
@@ -221,16 +240,101 @@ def main(folder):
     plt.close(top)
     made.append(("section_side.png", "Vertical section through the hole after the pass, by layer (study Fig. 13)."))
     made.append(("section_top.png", "Horizontal section after the pass, by layer (study Fig. 12)."))
-    for key, name, caption in (("at_jaw_open", "velocity_jaw_open.png", "Particle velocities on the section as the jaw opens (study Fig. 14, 0.44 s)."),
-                               ("at_exit", "velocity_exit.png", "Particle velocities as the punch leaves the soil (study Fig. 15, 0.6 s).")):
-        fig_v, axes_v = vel[key]
-        axes_v[-1][0].set_xlabel("x (mm)")
-        fig_v.tight_layout()
-        fig_v.savefig(os.path.join(figures, name), dpi=130)
-        plt.close(fig_v)
+
+    velocity_maps(folder, metrics, devices, offset, figures, made)
+    write_report(folder, metrics, devices, made, setups)
+
+
+def velocity_maps(folder, metrics, devices, offset, figures, made):
+    """Velocity vectors on the section through the hole (Figures 14 and 15). Every device is shown
+    at the same event time and on one colour scale, so the panels compare like with like: the
+    study's Figure 14 shows all devices at 0.44 s, the tip's lowest point here (each jaw opens at
+    its own time, or never), and Figure 15 as the tip leaves the soil."""
+    events = (("tip_lowest", "velocity_jaw_open.png", "at the tip's lowest point, as the jaw is about to open",
+               "study Fig. 14, 0.44 s"),
+              ("tip_leaves_soil", "velocity_exit.png", "as the punch leaves the soil", "study Fig. 15, 0.6 s"))
+    # The section frames nearest to each event (on the study's clock) and the common top speed.
+    shown = {}
+    for d in devices:
+        path = os.path.join(folder, d, "section.csv")
+        stimes = frame_times(path)
+        nearest = {key: min(stimes, key=lambda v: abs(v + offset - metrics["devices"][d]["events"][key]))
+                   for key, *_ in events}
+        frames = read_frames(path, set(nearest.values()))
+        for key in nearest:
+            shown[key, d] = (nearest[key] + offset, frames[nearest[key]])
+    vmax = max(np.linalg.norm(fr[:, 4:7], axis=1).max(initial=0.0) for _, fr in shown.values())
+    norm = Normalize(0.0, max(vmax, 1e-3))
+    hole_x = metrics["layout"]["hole_centre"][0]
+    n = len(devices)
+    for key, name, what, study in events:
+        fig, axes = plt.subplots(n, 1, figsize=(9, 2.8 * n), squeeze=False, layout="constrained")
+        for k, d in enumerate(devices):
+            t, fr = shown[key, d]
+            ax = axes[k][0]
+            speed = np.linalg.norm(fr[:, 4:7], axis=1)
+            moving = speed > 0.01
+            ax.scatter(fr[:, 1] * 1e3, fr[:, 3] * 1e3, s=1.0, color="#cccccc")
+            ax.quiver(fr[moving, 1] * 1e3, fr[moving, 3] * 1e3, fr[moving, 4], fr[moving, 6], speed[moving],
+                      cmap="jet", norm=norm, scale=8.0, width=0.002)
+            jaw = metrics["devices"][d]["jaw"]["opens"]
+            jaw_text = "jaw never opens" if happened(jaw) is None else f"jaw opens at {jaw:.3f} s"
+            ax.set_title(f"{d}: t = {t:.3f} s, max {speed.max(initial=0.0):.3f} m/s ({jaw_text})", fontsize=9)
+            ax.set_aspect("equal")
+            ax.set_ylabel("z (mm)")
+            ax.set_xlim((hole_x - 0.1) * 1e3, (hole_x + 0.1) * 1e3)
+        axes[-1][0].set_xlabel("x (mm)")
+        fig.colorbar(ScalarMappable(norm=norm, cmap="jet"), ax=axes[:, 0].tolist(),
+                     label="speed (m/s), same scale in both velocity figures")
+        fig.savefig(os.path.join(figures, name), dpi=130)
+        plt.close(fig)
+        frame = sorted({shown[key, d][0] for d in devices})
+        frame_text = f"t = {frame[0]:.3f} s" if len(frame) == 1 else \
+            ", ".join(f"{d} t = {shown[key, d][0]:.3f} s" for d in devices)
+        event = sorted({metrics["devices"][d]["events"][key] for d in devices})
+        caption = (f"Particle velocities on the vertical section through the hole {what} ({study}): the section "
+                   f"frame at {frame_text}, nearest to the event at {', '.join(f'{e:.3f}' for e in event)} s; all "
+                   f"devices on one colour scale, 0 to {norm.vmax:.3f} m/s.")
+        # The table's speeds come from each device's own event frame (its jaw's opening): say so
+        # where that is not the frame drawn here.
+        metric = {"tip_lowest": "at_jaw_open", "tip_leaves_soil": "at_exit"}[key]
+        own = {d: metrics["devices"][d]["velocity"][metric]["time"] for d in devices}
+        if any(abs(own[d] - shown[key, d][0]) > 1e-9 for d in devices):
+            caption += (" The table's speeds are at each device's own event frame: "
+                        + ", ".join(f"{d} {own[d]:.3f} s" for d in devices) + ".")
         made.append((name, caption))
 
-    write_report(folder, metrics, devices, made)
+
+def pass_setup(folder, metrics, device, before):
+    """What one pass used, for the caveats, read from the pass's own files (so --set overrides are
+    included, which the experiment file would miss): the bed from its particles, the wheel from the
+    layout and mechanism.csv, the jaw spring from seeder.xml. Lengths in m."""
+    layout = metrics["layout"]
+    m = metrics["devices"][device]
+    r = before[:, 7]
+    low = before[:, 1:4] - r[:, None]
+    high = before[:, 1:4] + r[:, None]
+    hole_y = layout["hole_centre"][1]
+    s = {"particles": len(before), "radius": float(np.mean(r)), "radius_min": float(r.min()),
+         "radius_max": float(r.max()), "bed_length": float(high[:, 0].max() - low[:, 0].min()),
+         "bed_width": float(high[:, 1].max() - low[:, 1].min()),
+         "side_gap": float(min(hole_y - low[:, 1].min(), high[:, 1].max() - hole_y))}
+    # The axle runs rolling_radius above the surface and the tip is lowest straight under it, so
+    # the tip enters where tip_radius cos(omega (t_lowest - t_enters)) = rolling_radius.
+    angle = layout["omega"] * (m["events"]["tip_lowest"] - m["events"]["tip_enters_soil"])
+    s["tip_radius"] = layout["rolling_radius"] / math.cos(angle)
+    s["depth"] = s["tip_radius"] - layout["rolling_radius"]
+    header, data = read_mechanism(os.path.join(folder, device, "mechanism.csv"), 0.0)
+    s["speed"] = float(np.median(data[:, header.index("travel.rate")]))
+    hinge = ElementTree.parse(os.path.join(folder, device, "seeder.xml")).find(".//joint[@name='jaw0_hinge']")
+    s["stiffness"] = float(hinge.get("stiffness"))
+    s["pretension"] = -s["stiffness"] * float(hinge.get("springref"))  # rest angle below the stop at 0
+    s["opening_limit_deg"] = math.degrees(float(hinge.get("range").split()[1]))
+    run = os.path.join(folder, device, "run.json")
+    if os.path.exists(run):
+        with open(run) as f:
+            s["seed"] = json.load(f).get("seed")
+    return s
 
 
 def displaced(before, after, threshold):
@@ -261,83 +365,191 @@ def convex_hull(points):
     return np.array(lower[:-1] + upper[:-1])
 
 
-def ordering(metrics, devices, value):
+def fixed(digits):
+    return lambda v: f"{v:.{digits}f}"
+
+
+# The metrics table: (row with its unit, value from a device's metrics, key of the study's value
+# in metrics["study"] or None, format). SI in metrics.json; mm, mm^2, N, m/s, s here.
+TABLE = [
+    ("max resultant force on the device (N)", lambda m: m["force"]["device"]["max"], "max_force", fixed(2)),
+    ("time of max force (s)", lambda m: m["force"]["device"]["time"], None, when),
+    ("jaw opens at (s)", lambda m: m["jaw"]["opens"], None, when),
+    ("jaw closes at (s)", lambda m: m["jaw"]["closes"], None, when),
+    ("max jaw angle (deg)", lambda m: m["jaw"]["max_angle_deg"], None, fixed(1)),
+    ("max particle speed at jaw opening (m/s)", lambda m: m["velocity"]["at_jaw_open"]["max_speed"],
+     "max_speed_at_jaw_open", fixed(3)),
+    ("max particle speed as the punch leaves (m/s)", lambda m: m["velocity"]["at_exit"]["max_speed"],
+     "max_speed_at_exit", fixed(3)),
+    ("displaced particles", lambda m: m["disturbance"]["displaced"], None, fixed(0)),
+    ("disturbed area, top view (mm²)", lambda m: 1e6 * m["disturbance"]["top_view"]["area"], None, fixed(0)),
+    ("disturbed area, side view (mm²)", lambda m: 1e6 * m["disturbance"]["side_view"]["area"], None, fixed(0)),
+    ("upper + middle particles in the lower layer",
+     lambda m: m["layer_mixing"]["upper_into_lower"] + m["layer_mixing"]["middle_into_lower"], None, fixed(0)),
+    ("hole length (mm)", lambda m: 1e3 * m["surface"]["hole"]["length"], None, fixed(1)),
+    ("hole width (mm)", lambda m: 1e3 * m["surface"]["hole"]["width"], None, fixed(1)),
+    ("hole depth (mm)", lambda m: 1e3 * m["surface"]["hole"]["depth"], None, fixed(1)),
+    ("ridge height behind the hole (mm)", lambda m: 1e3 * m["surface"]["ridge"]["height"], None, fixed(1)),
+    ("ridge length (mm)", lambda m: 1e3 * m["surface"]["ridge"]["length"], None, fixed(1)),
+]
+
+
+def metrics_table(metrics, devices):
+    """The table of comparison.md, drawn here from metrics.json in the report's units (comparison.md
+    mixes cm^2 with mm and writes an event that never happened as -1.000)."""
+    lines = ["| metric | " + " | ".join(f"{d} | study {d}" for d in devices) + " |",
+             "|---|" + "---:|---:|" * len(devices)]
+    for name, value, study_key, fmt in TABLE:
+        cells = []
+        for d in devices:
+            m = metrics["devices"][d]
+            v = value(m)
+            s = m["study"].get(study_key) if study_key else None
+            cells.append(fmt(v))
+            cells.append(f"{fmt(s)} (x{v / s:.2f})" if s and v is not None else "-")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def ordering(metrics, devices, value, unit):
     """'square > cone > bionic' check for one metric."""
     wanted = [d for d in ("square", "cone", "bionic") if d in devices]
     values = [value(metrics["devices"][d]) for d in wanted]
     ok = all(values[k] > values[k + 1] for k in range(len(values) - 1))
-    text = ", ".join(f"{d} {v:.3g}" for d, v in zip(wanted, values))
+    text = ", ".join(f"{d} {v:.3g}{unit}" for d, v in zip(wanted, values))
     return ok, text
 
 
-def write_report(folder, metrics, devices, made):
-    with open(os.path.join(folder, "comparison.md")) as f:
-        table = f.read()
+def same_or_each(values, devices, spec):
+    """One value when every device's pass used the same (the usual case), else one per device:
+    a folder can hold devices run at different times with different --set overrides."""
+    texts = {d: format(values[d], spec) for d in devices}
+    if len(set(texts.values())) == 1:
+        return texts[devices[0]]
+    return "; ".join(f"{d}: {texts[d]}" for d in devices)
+
+
+def names(items):
+    """'a', 'a and b', 'a, b and c'."""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def passes(items):
+    return "pass" if len(items) == 1 else "passes"
+
+
+def caveats(metrics, devices, setups):
+    """What limits the comparison with the study, from this folder's data: every sentence is built
+    from the numbers of these passes, so it stays true when the scene or the settings change."""
+    s = setups[devices[0]]
+    lines = []
+
+    def each(key, scale, spec):
+        return same_or_each({d: scale * setups[d][key] for d in devices}, devices, spec)
+
+    # Particle size.
+    ratio = s["radius"] / STUDY_RADIUS
+    text = (f"- **Particle size.** The bed has {s['particles']} particles of mean radius "
+            f"{each('radius', 1e3, '.2f')} mm "
+            f"({1e3 * s['radius_min']:.2f} to {1e3 * s['radius_max']:.2f} mm); the study's have a "
+            f"{1e3 * STUDY_RADIUS:.0f} mm nominal radius.")
+    if abs(ratio - 1.0) > 0.05:
+        text += (f" They are {ratio:.2g} times {'larger' if ratio > 1 else 'smaller'} than the study's, so "
+                 f"{ratio ** 3:.2g} times {'fewer' if ratio > 1 else 'more'} particles fill the same volume: counts "
+                 "(displaced particles, layer mixing) and particle-scale lengths (ridge, hole edges) do not "
+                 "compare one to one.")
+    lines.append(text)
+    # Bed size.
+    study_l, study_w, study_d = STUDY_BIN
+    depth = metrics["bed"]["surface"]
+    text = (f"- **Bed size.** The bed spans {1e3 * s['bed_length']:.0f} x {1e3 * s['bed_width']:.0f} mm "
+            f"(particle extent) and is {1e3 * depth:.0f} mm deep; the study's bin is {1e3 * study_l:.0f} x "
+            f"{1e3 * study_w:.0f} x {1e3 * study_d:.0f} mm.")
+    if s["bed_length"] < 0.95 * study_l or s["bed_width"] < 0.95 * study_w:
+        text += (f" It is a strip of {100 * s['bed_length'] * s['bed_width'] / (study_l * study_w):.0f} % of the "
+                 f"study's area; the nearest side wall is {1e3 * s['side_gap']:.0f} mm from the hole centre "
+                 f"(the study's: {1e3 * study_w / 2:.0f} mm), so the walls may confine the soil's flow.")
+    if abs(depth - study_d) > 0.05 * study_d:
+        text += f" The bed is {'shallower' if depth < study_d else 'deeper'} than the study's."
+    lines.append(text)
+    if "bulk_density" in metrics["bed"] and "study_field_density" in metrics["bed"]:
+        lines.append(f"- **Density.** The settled bed's bulk density is {metrics['bed']['bulk_density']:.0f} "
+                     f"kg/m³ (solid fraction {metrics['bed']['solid_fraction']:.3f}); the study's field soil: "
+                     f"{metrics['bed']['study_field_density']:.0f} kg/m³.")
+    # Replicates: one pass per device unless the metrics count more.
+    replicates = {d: int(metrics["devices"][d].get("replicates", metrics.get("replicates", 1))) for d in devices}
+    seeds = sorted({setups[d].get("seed") for d in devices if setups[d].get("seed") is not None})
+    count = same_or_each(replicates, devices, "d")
+    text = (f"- **Replicates.** {count} {'pass' if count == '1' else 'passes'} per device, all from the same bed"
+            + (f" (seed {', '.join(map(str, seeds))})" if seeds else "") + ".")
+    if max(replicates.values()) == 1:
+        text += (" The run-to-run scatter is not measured, so a difference between devices cannot be told "
+                 "from noise: the ordering checks above are single comparisons.")
+    lines.append(text)
+    # The seeder: none of these numbers is the study's.
+    lines.append(
+        "- **Seeder and jaw are assumptions.** The study gives none of these numbers; the passes used a wheel of "
+        f"{each('tip_radius', 1e3, '.0f')} mm tip radius, an insertion depth of {each('depth', 1e3, '.1f')} mm, "
+        f"a forward speed of {each('speed', 1.0, '.2f')} m/s and a jaw spring of {each('stiffness', 1.0, '.3g')} "
+        f"N m/rad pre-tensioned to {each('pretension', 1.0, '.3g')} N m (opening limit "
+        f"{each('opening_limit_deg', 1.0, '.0f')} deg). The jaw's opening, the forces and the particle speeds "
+        "depend on them: check a conclusion's sensitivity with `--set`.")
+    # Events that did not happen.
+    never = [d for d in devices if happened(metrics["devices"][d]["jaw"]["opens"]) is None]
+    if never:
+        which = "any pass" if len(never) == len(devices) else f"the {passes(never)} of {names(never)}"
+        lines.append(f"- **Jaw.** The jaw never opened in {which}: the spring held it shut against the soil, and "
+                     "the speeds \"at jaw opening\" of those devices are at the tip's lowest point "
+                     f"({when(metrics['devices'][never[0]]['events']['tip_lowest'])} s) instead.")
+    still_open = [d for d in devices if d not in never and happened(metrics["devices"][d]["jaw"]["closes"]) is None]
+    if still_open:
+        lines.append(f"- **Jaw.** In the {passes(still_open)} of {names(still_open)} the jaw opened and had not "
+                     f"closed again by the end of the simulation ({metrics['layout']['end_time']:.3f} s).")
+    return lines
+
+
+def write_report(folder, metrics, devices, made, setups):
     checks = [
-        ("maximum force", lambda m: m["force"]["device"]["max"]),
-        ("displaced particles", lambda m: m["disturbance"]["displaced"]),
-        ("disturbed area, side view", lambda m: m["disturbance"]["side_view"]["area"]),
-        ("upper + middle particles carried into the lower layer",
+        ("maximum force", " N", lambda m: m["force"]["device"]["max"]),
+        ("displaced particles", "", lambda m: m["disturbance"]["displaced"]),
+        ("disturbed area, side view", " mm²", lambda m: 1e6 * m["disturbance"]["side_view"]["area"]),
+        ("upper + middle particles carried into the lower layer", "",
          lambda m: m["layer_mixing"]["upper_into_lower"] + m["layer_mixing"]["middle_into_lower"]),
-        ("ridge height", lambda m: m["surface"]["ridge"]["height"]),
-        ("max particle speed at the jaw opening", lambda m: m["velocity"]["at_jaw_open"]["max_speed"]),
-        ("max particle speed as the punch leaves", lambda m: m["velocity"]["at_exit"]["max_speed"]),
+        ("ridge height", " mm", lambda m: 1e3 * m["surface"]["ridge"]["height"]),
+        ("max particle speed at the jaw opening", " m/s", lambda m: m["velocity"]["at_jaw_open"]["max_speed"]),
+        ("max particle speed as the punch leaves", " m/s", lambda m: m["velocity"]["at_exit"]["max_speed"]),
     ]
+    # File names only: metrics.json holds absolute paths, which would tie the report to this machine.
     lines = ["# Hole-forming comparison", "",
-             f"Clod {metrics['clod_version']} ({metrics['git_revision']}), experiment `{metrics['experiment']}`, "
-             f"bed `{metrics['bed']['scene']}` with {metrics['bed']['particles']} particles "
-             f"(surface at {1e3 * metrics['bed']['surface']:.1f} mm). Times are on the study's clock; the tip "
-             f"enters the soil at {metrics['layout']['enter_time']:.3f} s and leaves it at "
-             f"{metrics['layout']['exit_time']:.3f} s.", "",
-             "## Metrics beside the study's values", "", table, "",
-             "## The study's ordering (square > cone > bionic)", ""]
+             f"Clod {metrics['clod_version']} ({metrics['git_revision']}), experiment "
+             f"`{os.path.basename(metrics['experiment'])}`, bed `{os.path.basename(metrics['bed']['scene'])}` "
+             f"with {metrics['bed']['particles']} particles (surface at {1e3 * metrics['bed']['surface']:.1f} mm). "
+             f"Times are on the study's clock; the tip enters the soil at {metrics['layout']['enter_time']:.3f} s "
+             f"and leaves it at {metrics['layout']['exit_time']:.3f} s.", "",
+             "## Metrics beside the study's values", ""]
+    lines += metrics_table(metrics, devices)
+    lines += ["", "Units: mm, mm², N, m/s, s. \"never\": the event did not happen during the pass. "
+              "(xR): Clod's value is R times the study's.", "",
+              "## The study's ordering (square > cone > bionic)", ""]
     if all(d in devices for d in ("square", "cone", "bionic")):
-        for name, value in checks:
-            ok, text = ordering(metrics, devices, value)
+        for name, unit, value in checks:
+            ok, text = ordering(metrics, devices, value, unit)
             lines.append(f"- {name}: {'reproduced' if ok else 'NOT reproduced'} ({text})")
     else:
         lines.append("- needs all three devices (run with --device all)")
+    lines += ["", "## Caveats", ""] + caveats(metrics, devices, setups)
     lines += ["", "## Figures", ""]
     for name, caption in made:
         lines += [f"![{caption}](figures/{name})", "", f"*{caption}*", ""]
-    with open(os.path.join(folder, "report.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-
-    body = []
-    for line in lines:
-        if line.startswith("# "):
-            body.append(f"<h1>{html.escape(line[2:])}</h1>")
-        elif line.startswith("## "):
-            body.append(f"<h2>{html.escape(line[3:])}</h2>")
-        elif line.startswith("- "):
-            body.append(f"<li>{html.escape(line[2:])}</li>")
-        elif line.startswith("!["):
-            src = line[line.index("(") + 1:-1]
-            body.append(f'<p><img src="{html.escape(src)}" style="max-width:100%"></p>')
-        elif line.startswith("|"):
-            continue
-        elif line.startswith("*") and line.endswith("*"):
-            body.append(f"<p><em>{html.escape(line.strip('*'))}</em></p>")
-        elif line:
-            body.append(f"<p>{html.escape(line)}</p>")
-        if line.startswith("## Metrics"):
-            body.append(markdown_table_html(table))
-    with open(os.path.join(folder, "report.html"), "w") as f:
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(folder, "report.md"), "w", encoding="utf-8") as f:
+        f.write(text)
+    body = markdown.markdown(text, extensions=["tables"], output_format="html")
+    with open(os.path.join(folder, "report.html"), "w", encoding="utf-8") as f:
         f.write("<!doctype html><html><head><meta charset='utf-8'><title>Clod hole-forming report</title>"
-                "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}"
-                "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
-                "</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
-
-
-def markdown_table_html(table):
-    rows = [r for r in table.strip().split("\n") if r.startswith("|") and not r.startswith("|---")]
-    out = ["<table>"]
-    for k, r in enumerate(rows):
-        cells = [c.strip() for c in r.strip("|").split("|")]
-        tag = "th" if k == 0 else "td"
-        out.append("<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
-    out.append("</table>")
-    return "\n".join(out)
+                "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{max-width:100%}"
+                "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
+                "</style></head><body>\n" + body + "\n</body></html>\n")
 
 
 if __name__ == "__main__":

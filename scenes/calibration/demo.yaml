@@ -25,7 +25,9 @@ set:
   - factories.0.rate=0.2              # kg/s: 0.4 kg/s arches over the outlet more often
   - simulation.end_time=3.0           # a funnel that only trickles does not run for 6 s
   - interactions.0.restitution=0.4    # X1, X4, X6 at the mid levels of Table 3
+  - interactions.2.restitution=0.5
   - interactions.1.restitution=0.5
+  - interactions.2.rolling_friction=0.15
   - interactions.1.rolling_friction=0.15
 factors:                              # the four the study found significant (Table 5)
   - name: X2
@@ -40,7 +42,7 @@ factors:                              # the four the study found significant (Ta
     high: 0.275
   - name: X5
     description: Soil-to-steel static friction coefficient
-    keys: [interactions.1.static_friction]
+    keys: [interactions.1.static_friction, interactions.2.static_friction]   # plate and funnel
     low: 0.3
     high: 0.5
   - name: X7

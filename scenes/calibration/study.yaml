@@ -32,17 +32,17 @@ factors:                            # Table 3; the interactions are [soil, soil]
     high: 0.35
   - name: X4
     description: Soil-to-steel collision restitution coefficient
-    keys: [interactions.1.restitution]
+    keys: [interactions.1.restitution, interactions.2.restitution]   # plate and funnel
     low: 0.3
     high: 0.7
   - name: X5
     description: Soil-to-steel static friction coefficient
-    keys: [interactions.1.static_friction]
+    keys: [interactions.1.static_friction, interactions.2.static_friction]   # plate and funnel
     low: 0.2
     high: 0.6
   - name: X6
     description: Soil-to-steel dynamic (rolling) friction coefficient
-    keys: [interactions.1.rolling_friction]
+    keys: [interactions.1.rolling_friction, interactions.2.rolling_friction]   # plate and funnel
     low: 0.05
     high: 0.25
   - name: X7                        # the soil-soil surface energy (soil-steel has none, Section 2.6;

@@ -21,8 +21,9 @@ void write_holeform_report(const std::string& dir) {
       shell_quote(python_interpreter()) + " " + shell_quote(script) + " " + shell_quote(dir);
   if (std::system(command.c_str()) != 0) {
     throw SceneError("clod report: " + command +
-                     " failed; it needs python3 with numpy and matplotlib (Debian: "
-                     "python3-matplotlib; set CLOD_PYTHON to choose the interpreter)");
+                     " failed; it needs python3 with numpy, matplotlib and markdown (Debian: "
+                     "python3-matplotlib python3-markdown; set CLOD_PYTHON to choose the "
+                     "interpreter)");
   }
 }
 

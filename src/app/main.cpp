@@ -3,9 +3,9 @@
 
 #include <cstdio>
 
+#include "app/cmd_density.hpp"
 #include "app/cmd_holeform.hpp"
 #include "app/cmd_report.hpp"
-#include "app/cmd_density.hpp"
 #include "app/cmd_repose.hpp"
 #include "app/cmd_shape.hpp"
 #include "app/commands.hpp"
@@ -20,7 +20,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"Clod: discrete element simulation of soil-tool interaction"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(clod::kVersion) + " (" + clod::kGitRevision + ")");
+  app.set_version_flag("--version",
+                       "clod " + std::string(clod::kVersion) + " (" + clod::kGitRevision + ")");
   clod::register_run_command(app);
   clod::register_validate_command(app);
   clod::register_shape_command(app);

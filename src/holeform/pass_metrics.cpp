@@ -248,8 +248,11 @@ std::string comparison_table(const nlohmann::json& by_device) {
     for (const auto& d : devices) {
       const nlohmann::json& m = by_device.at(d);
       const double v = value(m), s = study(d);
-      t += " " + fixed(v, digits) + " |";
-      t += s > 0.0 ? " " + fixed(s, digits) + " (x" + fixed(v / s, 2) + ") |" : " - |";
+      // NaN marks an event that did not happen (a jaw that never opens).
+      t += std::isnan(v) ? std::string(" never |") : " " + fixed(v, digits) + " |";
+      t += s > 0.0 && !std::isnan(v) ? " " + fixed(s, digits) + " (x" + fixed(v / s, 2) + ") |"
+           : s > 0.0                 ? " " + fixed(s, digits) + " |"
+                                     : " - |";
     }
     t += "\n";
   };
@@ -262,15 +265,15 @@ std::string comparison_table(const nlohmann::json& by_device) {
       "time of max force (s)",
       [](const nlohmann::json& m) { return m["force"]["device"]["time"].get<double>(); }, none, 3);
   row(
-      "jaw opens at (s; -1 = never)",
+      "jaw opens at (s)",
       [](const nlohmann::json& m) {
-        return m["jaw"]["opens"].is_null() ? -1.0 : m["jaw"]["opens"].get<double>();
+        return m["jaw"]["opens"].is_null() ? std::nan("") : m["jaw"]["opens"].get<double>();
       },
       none, 3);
   row(
-      "jaw closes at (s; -1 = never)",
+      "jaw closes at (s)",
       [](const nlohmann::json& m) {
-        return m["jaw"]["closes"].is_null() ? -1.0 : m["jaw"]["closes"].get<double>();
+        return m["jaw"]["closes"].is_null() ? std::nan("") : m["jaw"]["closes"].get<double>();
       },
       none, 3);
   row(
@@ -290,17 +293,17 @@ std::string comparison_table(const nlohmann::json& by_device) {
       "displaced particles",
       [](const nlohmann::json& m) { return m["disturbance"]["displaced"].get<double>(); }, none, 0);
   row(
-      "disturbed area, top view (cm^2)",
+      "disturbed area, top view (mm^2)",
       [](const nlohmann::json& m) {
-        return 1e4 * m["disturbance"]["top_view"]["area"].get<double>();
+        return 1e6 * m["disturbance"]["top_view"]["area"].get<double>();
       },
-      none, 1);
+      none, 0);
   row(
-      "disturbed area, side view (cm^2)",
+      "disturbed area, side view (mm^2)",
       [](const nlohmann::json& m) {
-        return 1e4 * m["disturbance"]["side_view"]["area"].get<double>();
+        return 1e6 * m["disturbance"]["side_view"]["area"].get<double>();
       },
-      none, 1);
+      none, 0);
   row(
       "upper + middle particles in the lower layer",
       [](const nlohmann::json& m) {

@@ -53,7 +53,7 @@ class Reader {
     const auto n = value<std::uint64_t>();
     need(n * sizeof(T));
     std::vector<T> v(n);
-    std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));  // data() may be null
     at_ += n * sizeof(T);
     return v;
   }
@@ -121,7 +121,9 @@ void write_checkpoint(const std::string& path, const SimulationState& s,
   w.vector(s.mesh_contacts.slot_base);
   w.vector(s.mesh_contacts.slots);
   w.vector(s.mesh_contacts.world_at_build);
-  write_file_atomically(path, w.bytes());
+  // The payload's FNV-1a 64 digest as its last 16 hex digits: a damaged file is refused on
+  // reading instead of restarting into a different run.
+  write_file_atomically(path, w.bytes() + fnv1a_digest(w.bytes()));
 }
 
 LoadedCheckpoint read_checkpoint(const std::string& path) {
@@ -129,7 +131,20 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open the checkpoint (check the path)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  Reader r(buffer.str(), path);
+  std::string bytes = buffer.str();
+  constexpr std::size_t kDigest = 16;  // hex digits of the FNV-1a 64 payload digest
+  if (bytes.size() < sizeof kMagic + kDigest ||
+      bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
+    throw std::runtime_error(path + ": not a Clod checkpoint");
+  }
+  const std::string stored = bytes.substr(bytes.size() - kDigest);
+  bytes.resize(bytes.size() - kDigest);
+  if (fnv1a_digest(bytes) != stored) {
+    throw std::runtime_error(path +
+                             ": checkpoint is damaged (its checksum does not match its "
+                             "contents); use an earlier checkpoint or start the run again");
+  }
+  Reader r(std::move(bytes), path);
   for (char c : kMagic) {
     if (r.value<char>() != c) throw std::runtime_error(path + ": not a Clod checkpoint");
   }

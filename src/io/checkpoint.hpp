@@ -8,7 +8,7 @@
 
 namespace clod {
 
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline constexpr std::uint32_t kCheckpointFormat = 3;  // 3: payload checksum at the end
 
 /// Writes `state` (and the scene digest it belongs to) to `path` atomically.
 void write_checkpoint(const std::string& path, const SimulationState& state,

@@ -1,7 +1,9 @@
 #include "io/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "io/scene_error.hpp"
 
@@ -42,8 +44,18 @@ void YamlReader::expect_sequence() const {
 
 void YamlReader::allow_only(std::initializer_list<const char*> allowed) const {
   expect_map();
+  std::vector<std::string> seen;
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();
+    const YAML::Mark at = entry.first.Mark();
+    // yaml-cpp keeps both entries of a repeated key and reads the first: the second, which a
+    // reader expects to win, would be ignored without a word.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      throw SceneError(located_message(file_, at.line >= 0 ? at.line + 1 : line(),
+                                       key_path(key.c_str()),
+                                       "key given twice; keep one of the two entries"));
+    }
+    seen.push_back(key);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (known) continue;

@@ -145,6 +145,27 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   const auto resumed = last_frame(dir / "second" / "particles.csv");
   ASSERT_EQ(whole.size(), 1500u);
   EXPECT_EQ(whole, resumed);
+  // One flipped bit anywhere in the payload is refused (the checksum), nothing is run.
+  {
+    fs::copy_file(dir / "first" / "checkpoint" / "final.ckpt", dir / "flipped.ckpt");
+    std::fstream f(dir / "flipped.ckpt", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(0, std::ios::end);
+    const auto middle = static_cast<std::streamoff>(f.tellg()) / 2;
+    f.seekg(middle);
+    char byte = 0;
+    f.read(&byte, 1);
+    byte = static_cast<char>(byte ^ 0x10);
+    f.seekp(middle);
+    f.write(&byte, 1);
+  }
+  const std::string flipped_log = (dir / "flipped.log").string();
+  const std::string command = std::string(CLOD_BINARY) + " run " + scene + " --out " +
+                              (dir / "flipped").string() + " --restart " +
+                              (dir / "flipped.ckpt").string() + " > " + flipped_log + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 3);
+  EXPECT_NE(read(flipped_log).find("checksum does not match"), std::string::npos)
+      << read(flipped_log);
+  EXPECT_FALSE(fs::exists(dir / "flipped" / "run.json"));
   // A checkpoint of another format version is refused (byte 8 holds the format number).
   {
     std::fstream f(dir / "first" / "checkpoint" / "final.ckpt",

@@ -51,6 +51,14 @@ TEST(SceneErrors, UnknownKeySuggestsTheClosest) {
   EXPECT_NE(e.find("did you mean 'static_friction'"), std::string::npos) << e;
 }
 
+TEST(SceneErrors, KeyGivenTwiceIsNamed) {
+  // yaml-cpp would read the first and ignore the second without a word.
+  const std::string e =
+      error_of(replace(kGood, "end_time: 2.0e-4,", "end_time: 2.0e-4, end_time: 1.0e-4,"));
+  EXPECT_NE(e.find("bad.yaml:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("simulation.end_time: key given twice"), std::string::npos) << e;
+}
+
 TEST(SceneErrors, WrongType) {
   const std::string e = error_of(replace(kGood, "density: 2500", "density: heavy"));
   EXPECT_NE(e.find("bad.yaml:3:"), std::string::npos) << e;

@@ -98,8 +98,8 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
   EXPECT_NE(again.find("pass already done"), std::string::npos) << again;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 
-  // The report (needs Debian's python3-matplotlib).
-  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+  // The report (needs Debian's python3-matplotlib and python3-markdown).
+  if (std::system("/usr/bin/python3 -c 'import matplotlib, markdown' 2>/dev/null") == 0) {
     const std::string report = run("report " + out.string(), status);
     ASSERT_EQ(status, 0) << report;
     for (const char* f :
