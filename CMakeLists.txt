@@ -31,13 +31,16 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-# Version and git revision, recorded in every run.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CLOD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CLOD_GIT_REVISION)
-  set(CLOD_GIT_REVISION "unknown")
-endif()
-configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
+# Version and git revision, recorded in every run.json: regenerated at every build (see
+# cmake/git_revision.cmake), and once now so that the header exists before the first build.
+set(CLOD_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+                      -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${CLOD_VERSION_ARGS}
+                        -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake)
+add_custom_target(clod_version ALL
+  COMMAND ${CMAKE_COMMAND} ${CLOD_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp
+  COMMENT "git revision")
 
 add_subdirectory(src)
 if(CLOD_TESTS)

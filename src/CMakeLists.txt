@@ -81,3 +81,7 @@ endif()
 add_executable(clod app/main.cpp)
 target_link_libraries(clod PRIVATE clod_app)
 set_target_properties(clod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The libraries that include version.hpp wait for it to be regenerated.
+add_dependencies(clod_io clod_version)
+add_dependencies(clod_app clod_version)

@@ -3,46 +3,73 @@
 # to rest for several seeds; each finished pile is measured in 4 and 36 directions and its small
 # record committed under docs/results/repose-at-optimum/, so a later session continues where this
 # one stopped (a seed whose record exists is not run again).
-#   tools/repose_at_optimum.sh [--reading steel0|steel014] [--threads N] SEED...
+#   tools/repose_at_optimum.sh [--reading steel0|plate014|steel014|lammps|rolllammps|gapoff]
+#                              [--radius-scale S]
+#                              [--threads N] SEED...
 # steel0 (default): no cohesion on soil-steel (the study's JKR is between soil particles);
-# steel014: gamma = 0.14 J/m^2 on soil-steel too (the other reading).
+# plate014: gamma = 0.14 J/m^2 on the soil-plate pair; steel014: on the plate and the funnel;
+# lammps: steel0 with the LAMMPS friction load on soil-soil; rolllammps: only the rolling torque
+# on the LAMMPS load; gapoff: no friction or rolling resistance in the cohesive gap. --radius-scale S: particles S times larger, surface energy x S^2 (the
+# Bond-number rule of clod calibrate's scale.cohesion: bond), the same 200 g.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-reading=steel0 threads=2 seeds=()
+reading=steel0 threads=2 seeds=() scale=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --reading) reading=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
+    --radius-scale) scale=$2; shift 2 ;;
     *) seeds+=("$1"); shift ;;
   esac
 done
 [ ${#seeds[@]} -gt 0 ] || seeds=(7 8 9)
 extra=()
-[ "$reading" = steel014 ] && extra+=(--set interactions.1.surface_energy=0.14)
+gamma=$(/usr/bin/python3 -c "print(0.14 * $scale ** 2)")
+case "$reading" in
+  steel0) ;;
+  plate014) extra+=(--set interactions.1.surface_energy="$gamma") ;;
+  steel014) extra+=(--set interactions.1.surface_energy="$gamma"
+                    --set interactions.2.surface_energy="$gamma") ;;
+  lammps) extra+=(--set interactions.0.friction_load=lammps) ;;
+  rolllammps) extra+=(--set interactions.0.rolling_load=lammps) ;;
+  gapoff) extra+=(--set interactions.0.gap_friction=false) ;;
+  *) echo "unknown reading $reading"; exit 2 ;;
+esac
+name=$reading
+if [ "$scale" != 1 ]; then
+  name=$reading-r$scale
+  extra+=(--set factories.0.radius.nominal="$(/usr/bin/python3 -c "print(1e-3 * $scale)")"
+          --set interactions.0.surface_energy="$gamma")
+fi
+# Every run uses this copy of the binary, so that rebuilding during a long batch changes nothing.
+clod=$(mktemp /tmp/clod-repose.XXXXXX)
+cp build/clod "$clod"
+trap 'rm -f "$clod"' EXIT
 records=docs/results/repose-at-optimum
 mkdir -p "$records" runs/repose-at-optimum
 for seed in "${seeds[@]}"; do
-  record=$records/$reading-seed$seed.json
+  record=$records/$name-seed$seed.json
   if [ -f "$record" ]; then echo "seed $seed ($reading): recorded in $record"; continue; fi
-  out=runs/repose-at-optimum/$reading-seed$seed
+  out=runs/repose-at-optimum/$name-seed$seed
   rm -rf "$out"
   start=$(date +%s)
-  build/clod run scenes/funnel_repose.yaml --out "$out" --threads "$threads" \
+  "$clod" run scenes/funnel_repose.yaml --out "$out" --threads "$threads" \
     --set simulation.seed="$seed" --set output.vtk=false --set output.interval=0.5 "${extra[@]}" \
     > "$out.log" 2>&1 || { echo "seed $seed: run failed, see $out.log"; tail -3 "$out.log"; continue; }
   wall=$(( $(date +%s) - start ))
-  build/clod repose "$out" --json > "$out/repose4.json"
-  build/clod repose "$out" --json --directions 36 > "$out/repose36.json"
-  build/clod repose "$out" --plot "$records/$reading-seed$seed.png" > /dev/null
-  /usr/bin/python3 - "$out" "$record" "$seed" "$reading" "$wall" "$threads" <<'PY'
+  "$clod" repose "$out" --json > "$out/repose4.json"
+  "$clod" repose "$out" --json --directions 36 > "$out/repose36.json"
+  "$clod" repose "$out" --plot "$records/$name-seed$seed.png" > /dev/null
+  /usr/bin/python3 - "$out" "$record" "$seed" "$name" "$wall" "$threads" "$scale" <<'PY'
 import json, sys
-out, record, seed, reading, wall, threads = sys.argv[1:]
+out, record, seed, reading, wall, threads, scale = sys.argv[1:]
 run = json.load(open(f"{out}/run.json"))
 r4 = json.load(open(f"{out}/repose4.json"))
 r36 = json.load(open(f"{out}/repose36.json"))
 keep = lambda r: {k: r[k] for k in r if k in ("mean_angle", "angles", "spread", "min_angle", "max_angle", "azimuths", "pile_height", "pile_radius", "particles_used", "particles_ignored")}
 json.dump({
-    "seed": int(seed), "reading": reading, "threads": int(threads), "wall_seconds": int(wall),
+    "seed": int(seed), "reading": reading, "radius_scale": float(scale), "threads": int(threads),
+    "wall_seconds": int(wall), "overrides": run.get("overrides"),
     "git_revision": run.get("git_revision"), "scene_digest": run.get("scene_digest"),
     "stop_reason": run.get("stop_reason"), "end_time": run["final"]["time"],
     "steps": run["final"]["steps"], "particles": run["final"]["particle_count"],

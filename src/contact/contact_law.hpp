@@ -69,8 +69,7 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     if (s < 0.0) s = jkr_sqrt_contact_radius(jp, jq);
     history.jkr_root = s;
     contact_radius = s * s;
-    repulsive =
-        4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff);
+    repulsive = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff);
     elastic = repulsive - p.jkr_adhesion_coef * s * s * s;
   }
 
@@ -94,13 +93,22 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     rolling_load = p.rolling_load == FrictionLoad::kEdem ? repulsive : lammps;
   }
 
+  // Without gap friction a contact in JKR's attractive range has only its normal force.
+  if (!p.gap_friction && c.overlap < 0.0) {
+    history.tangential = Vec3{};
+    history.rolling = Vec3{};
+    out.force = normal_force * n;
+    return out;
+  }
+
   // 4. Tangential spring, damping and Coulomb limit.
   const Vec3 v_t = c.v_rel - v_n * n;
   history.tangential = rotate_into_tangent_plane(history.tangential, n);
   const double s_t = tangential_stiffness(p.g_star, contact_radius);
   // eta_t = -2 sqrt(5/6) beta sqrt(S_t m*) = eta_n sqrt(S_t / S_n)
-  const Vec3 tangential = mindlin_tangential_force(
-      history.tangential, v_t, dt, s_t, eta_n * p.tangential_damping_ratio, p.friction * friction_load);
+  const Vec3 tangential =
+      mindlin_tangential_force(history.tangential, v_t, dt, s_t, eta_n * p.tangential_damping_ratio,
+                               p.friction * friction_load);
   out.force = normal_force * n + tangential;
   const Vec3 n_cross_t = cross(n, tangential);
   out.torque_i = -c.arm_i * n_cross_t;
@@ -112,12 +120,14 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
       case RollingModel::kNone:
         break;
       case RollingModel::kConstantTorqueEdem:
-        out.torque_i += constant_rolling_torque(c.omega_i, p.rolling_friction, rolling_load, c.arm_i);
-        out.torque_j += constant_rolling_torque(c.omega_j, p.rolling_friction, rolling_load, c.arm_j);
+        out.torque_i +=
+            constant_rolling_torque(c.omega_i, p.rolling_friction, rolling_load, c.arm_i);
+        out.torque_j +=
+            constant_rolling_torque(c.omega_j, p.rolling_friction, rolling_load, c.arm_j);
         break;
       case RollingModel::kConstantTorqueRelative: {
-        const Vec3 torque =
-            constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction, rolling_load, c.r_eff);
+        const Vec3 torque = constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction,
+                                                    rolling_load, c.r_eff);
         out.torque_i += torque;
         out.torque_j -= torque;
         break;

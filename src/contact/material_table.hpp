@@ -31,6 +31,7 @@ struct Interaction {
   /// Load bounding the rolling torque; unset = the friction load (EDEM does not document a
   /// separate rolling load).
   std::optional<FrictionLoad> rolling_load;
+  bool gap_friction = true;  ///< friction and rolling resistance in the cohesive gap (delta < 0)
 };
 
 /// Effective moduli of two materials:

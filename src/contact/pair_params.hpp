@@ -51,6 +51,10 @@ struct PairParams {
   CohesionModel cohesion = CohesionModel::kNone;
   FrictionLoad friction_load = FrictionLoad::kEdem;  ///< bounds sliding (cohesive pairs only)
   FrictionLoad rolling_load = FrictionLoad::kEdem;   ///< bounds the rolling torque (cohesive only)
+  /// Friction and rolling resistance also in JKR's attractive range (delta < 0, a > 0), as the
+  /// JKR contact radius has it; false: only while the spheres overlap (delta >= 0), the spring
+  /// forgotten in the gap (another reading of EDEM's "same calculations as Hertz-Mindlin").
+  bool gap_friction = true;
   /// Derived (set by make_pair_params): |delta_c|^3 / R* (m^2), so the hot loop tests the end of
   /// the cohesive range as -delta^3 > jkr_range_coef R* without a cube root.
   double jkr_range_coef = 0.0;

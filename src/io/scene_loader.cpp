@@ -577,7 +577,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     const YamlReader r = interactions.at(k);
     r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
                   "surface_energy", "rolling_model", "rolling_damping", "cohesion",
-                  "friction_load", "rolling_load"});
+                  "friction_load", "rolling_load", "gap_friction"});
     InteractionSpec spec;
     spec.line = r.line();
     const YamlReader names = r.child("materials");
@@ -595,6 +595,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     v.cohesion = parse_cohesion(r);
     v.friction_load = parse_load(r, "friction_load");
     v.rolling_load = parse_load(r, "rolling_load");
+    v.gap_friction = r.boolean("gap_friction", true);
     scene.interactions.push_back(spec);
   }
 

@@ -4,9 +4,10 @@
 //   L = 4 E* a^3 / (3 R*)        (a = JKR contact radius on the stable branch),
 // LAMMPS' granular jkr takes L = |F + 6 pi gamma R*|. Closed forms that tell them apart:
 //   zero net force (a^3 = 9 pi gamma R*^2 / E*):   EDEM 12 pi gamma R*,   LAMMPS 6 pi gamma R*
-//   touching, delta = 0 (a^3 = 4 pi gamma R*^2 / E*): EDEM 16/3 pi gamma R*, LAMMPS 10/3 pi gamma R*
-//   in the gap a stays positive down to delta_c, so EDEM's load does too (0.424 pi gamma R* at
-//   delta_c, where the stable root is a = 0.99992 (gamma R*^2/E*)^(1/3)); at the maximum tension (a^3 = 9/4 pi gamma R*^2 / E*) both give 3 pi gamma R*.
+//   touching, delta = 0 (a^3 = 4 pi gamma R*^2 / E*): EDEM 16/3 pi gamma R*, LAMMPS 10/3 pi gamma
+//   R* in the gap a stays positive down to delta_c, so EDEM's load does too (0.424 pi gamma R* at
+//   delta_c, where the stable root is a = 0.99992 (gamma R*^2/E*)^(1/3)); at the maximum tension
+//   (a^3 = 9/4 pi gamma R*^2 / E*) both give 3 pi gamma R*.
 // In motion: a soil sphere resting on steel under gravity sits at F_JKR(a) = m g; sliding, it
 // decelerates at mu L / m; rolling without slip against a constant rolling torque mu_r L R_c it
 // decelerates at mu_r L R_c^2 / (I + m R_c^2) and stops after v0^2 / (2 v'). Each is checked within
@@ -112,6 +113,36 @@ TEST(JkrFrictionLoad, RollingTorqueTakesTheFrictionLoadUnlessToldOtherwise) {
   ContactHistory h1, h2;
   EXPECT_NEAR(-evaluate_contact(same, c, h1, 1e-5).torque_i.y / (mu_r * 12 * pgr * kR), 1.0, 1e-9);
   EXPECT_NEAR(-evaluate_contact(split, c, h2, 1e-5).torque_i.y / (mu_r * 6 * pgr * kR), 1.0, 1e-9);
+}
+
+TEST(JkrFrictionLoad, WithoutGapFrictionAContactInTheGapHasOnlyItsNormalForce) {
+  const Material soil = test::soil();
+  const double r_eff = 0.5 * kR;
+  Interaction in = cohesive(0.49, 0.26);
+  in.gap_friction = false;
+  const PairParams p = make_pair_params(soil, soil, in);
+  const double a_t = std::cbrt(2.25 * M_PI * kGamma * r_eff * r_eff / p.e_star);
+  ContactInput c;
+  c.normal = {0, 0, 1};
+  c.overlap = overlap_of(a_t, p, r_eff);  // in the gap, at the maximum tension
+  c.r_eff = r_eff;
+  c.m_eff = 1e-6;
+  c.arm_i = c.arm_j = kR;
+  c.v_rel = {10.0, 0, 0};
+  c.omega_i = {0, 3.0, 0};
+  ContactHistory h;
+  h.tangential = {1e-6, 0, 0};
+  const ContactOutput gap = evaluate_contact(p, c, h, 1e-5);
+  EXPECT_TRUE(gap.active);
+  EXPECT_NEAR(gap.force.z / (-3 * M_PI * kGamma * r_eff), 1.0, 1e-6) << "still attracts";
+  EXPECT_EQ(gap.force.x, 0.0);
+  EXPECT_EQ(norm(gap.torque_i), 0.0);
+  EXPECT_EQ(norm(h.tangential), 0.0) << "the spring is forgotten in the gap";
+  // Overlapping again, friction is back at EDEM's load (16/3 pi gamma R* at delta = 0).
+  c.overlap = 0.0;
+  EXPECT_NEAR(std::hypot(evaluate_contact(p, c, h, 1e-5).force.x, 0.0) /
+                  (0.49 * 16.0 / 3.0 * M_PI * kGamma * r_eff),
+              1.0, 1e-9);
 }
 
 TEST(JkrFrictionLoad, HystereticJkrKeepsLammpsLoad) {

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Tables of docs/results/repose-at-optimum.md from the per-pile records that
+tools/repose_at_optimum.sh commits (docs/results/repose-at-optimum/READING-seedN.json).
+
+    /usr/bin/python3 tools/repose_results.py [RECORDS_DIR]
+
+Prints Markdown: one table per reading (pile, seed, angle per direction, mean of 4, mean of 36,
+wall time), then the mean and standard deviation over piles beside the study's 39.34 +- 1.71 deg
+(Table 2) and its calibration target 39.37 deg.
+"""
+import glob
+import json
+import os
+import statistics
+import sys
+
+STUDY_MEASURED = (39.34, 1.71)  # Table 2: three piles, four directions each
+STUDY_TARGET = 39.37
+
+READINGS = {
+    "steel0": "soil-steel without cohesion (the study's JKR between soil particles only)",
+    "steel014": "gamma = 0.14 J/m^2 on soil-plate and soil-funnel too",
+    "plate014": "gamma = 0.14 J/m^2 on soil-plate, none on soil-funnel",
+    "lammps": "soil-steel without cohesion, LAMMPS friction load (friction_load: lammps)",
+    "rolllammps": "soil-steel without cohesion, LAMMPS load for the rolling torque only",
+    "gapoff": "soil-steel without cohesion, no friction in the cohesive gap (gap_friction: false)",
+}
+
+
+def load(folder):
+    records = {}
+    for path in sorted(glob.glob(os.path.join(folder, "*.json"))):
+        r = json.load(open(path))
+        records.setdefault(r["reading"], []).append(r)
+    return records
+
+
+def fmt(x, digits=2):
+    return f"{x:.{digits}f}"
+
+
+def table(reading, piles):
+    lines = [f"### {READINGS.get(reading, reading)} (`{reading}`)", ""]
+    lines.append("| seed | dir 1 | dir 2 | dir 3 | dir 4 | mean of 4 | sd of 4 | mean of 36 | "
+                 "sd of 36 | settled at (s) | stop | wall (s) | revision |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
+    for r in sorted(piles, key=lambda r: r["seed"]):
+        a4 = r["directions4"]["angles"]
+        lines.append("| " + " | ".join(
+            [str(r["seed"])] + [fmt(a) for a in a4] +
+            [fmt(r["directions4"]["mean_angle"]), fmt(statistics.stdev(a4)),
+             fmt(r["directions36"]["mean_angle"]), fmt(statistics.stdev(r["directions36"]["angles"])),
+             fmt(r["end_time"], 2), str(r.get("stop_reason")), str(r["wall_seconds"]),
+             f"`{r['git_revision']}`"]) + " |")
+    means4 = [r["directions4"]["mean_angle"] for r in piles]
+    means36 = [r["directions36"]["mean_angle"] for r in piles]
+    all4 = [a for r in piles for a in r["directions4"]["angles"]]
+    lines.append("")
+    if len(piles) > 1:
+        lines.append(
+            f"Over {len(piles)} piles: **{fmt(statistics.mean(means4))} ± "
+            f"{fmt(statistics.stdev(means4))}°** (mean ± sd of the piles' 4-direction means), "
+            f"{fmt(statistics.mean(all4))} ± {fmt(statistics.stdev(all4))}° over all "
+            f"{len(all4)} directions (the study's way of quoting Table 2), "
+            f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions. "
+            f"Study: {STUDY_MEASURED[0]} ± {STUDY_MEASURED[1]}° measured, target {STUDY_TARGET}°; "
+            f"difference {fmt(statistics.mean(means4) - STUDY_TARGET)}°.")
+    else:
+        lines.append(f"One pile: {fmt(means4[0])}° in 4 directions, {fmt(means36[0])}° in 36.")
+    lines.append("")
+    return lines
+
+
+def main():
+    folder = sys.argv[1] if len(sys.argv) > 1 else "docs/results/repose-at-optimum"
+    records = load(folder)
+    out = []
+    for reading in sorted(records, key=lambda k: list(READINGS).index(k) if k in READINGS else 9):
+        out += table(reading, records[reading])
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
