@@ -9,7 +9,8 @@
 # steel0 (default): no cohesion on soil-steel (the study's JKR is between soil particles);
 # plate014: gamma = 0.14 J/m^2 on the soil-plate pair; steel014: on the plate and the funnel;
 # lammps: steel0 with the LAMMPS friction load on soil-soil; rolllammps: only the rolling torque
-# on the LAMMPS load; gapoff: no friction or rolling resistance in the cohesive gap. --radius-scale S: particles S times larger, surface energy x S^2 (the
+# on the LAMMPS load; gapoff: no friction or rolling resistance in the cohesive gap;
+# lammps-plate014: the LAMMPS load and cohesion on the plate. --radius-scale S: particles S times larger, surface energy x S^2 (the
 # Bond-number rule of clod calibrate's scale.cohesion: bond), the same 200 g.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,6 +34,8 @@ case "$reading" in
   lammps) extra+=(--set interactions.0.friction_load=lammps) ;;
   rolllammps) extra+=(--set interactions.0.rolling_load=lammps) ;;
   gapoff) extra+=(--set interactions.0.gap_friction=false) ;;
+  lammps-plate014) extra+=(--set interactions.0.friction_load=lammps
+                           --set interactions.1.surface_energy="$gamma") ;;
   *) echo "unknown reading $reading"; exit 2 ;;
 esac
 name=$reading
@@ -44,6 +47,7 @@ fi
 # Every run uses this copy of the binary, so that rebuilding during a long batch changes nothing.
 clod=$(mktemp /tmp/clod-repose.XXXXXX)
 cp build/clod "$clod"
+chmod +x "$clod"
 trap 'rm -f "$clod"' EXIT
 records=docs/results/repose-at-optimum
 mkdir -p "$records" runs/repose-at-optimum
@@ -59,7 +63,7 @@ for seed in "${seeds[@]}"; do
   wall=$(( $(date +%s) - start ))
   "$clod" repose "$out" --json > "$out/repose4.json"
   "$clod" repose "$out" --json --directions 36 > "$out/repose36.json"
-  "$clod" repose "$out" --plot "$records/$name-seed$seed.png" > /dev/null
+  "$clod" repose "$out" --plot "$out/repose.png" > /dev/null  # large: stays in runs/
   /usr/bin/python3 - "$out" "$record" "$seed" "$name" "$wall" "$threads" "$scale" <<'PY'
 import json, sys
 out, record, seed, reading, wall, threads, scale = sys.argv[1:]

@@ -10,6 +10,7 @@ wall time), then the mean and standard deviation over piles beside the study's 3
 """
 import glob
 import json
+import math
 import os
 import statistics
 import sys
@@ -23,6 +24,7 @@ READINGS = {
     "plate014": "gamma = 0.14 J/m^2 on soil-plate, none on soil-funnel",
     "lammps": "soil-steel without cohesion, LAMMPS friction load (friction_load: lammps)",
     "rolllammps": "soil-steel without cohesion, LAMMPS load for the rolling torque only",
+    "lammps-plate014": "LAMMPS friction load, gamma = 0.14 J/m^2 on soil-plate",
     "gapoff": "soil-steel without cohesion, no friction in the cohesive gap (gap_friction: false)",
 }
 
@@ -35,6 +37,12 @@ def load(folder):
     return records
 
 
+def cone_angle(r):
+    """The pile's height over its base radius, as an angle (deg): the cone of the same size."""
+    d = r["directions4"]
+    return math.degrees(math.atan2(d["pile_height"], d["pile_radius"]))
+
+
 def fmt(x, digits=2):
     return f"{x:.{digits}f}"
 
@@ -42,15 +50,16 @@ def fmt(x, digits=2):
 def table(reading, piles):
     lines = [f"### {READINGS.get(reading, reading)} (`{reading}`)", ""]
     lines.append("| seed | dir 1 | dir 2 | dir 3 | dir 4 | mean of 4 | sd of 4 | mean of 36 | "
-                 "sd of 36 | settled at (s) | stop | wall (s) | revision |")
-    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
+                 "sd of 36 | H (mm) | R (mm) | atan(H/R) | settled at (s) | stop | wall (s) | revision |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
     for r in sorted(piles, key=lambda r: r["seed"]):
         a4 = r["directions4"]["angles"]
         lines.append("| " + " | ".join(
             [str(r["seed"])] + [fmt(a) for a in a4] +
             [fmt(r["directions4"]["mean_angle"]), fmt(statistics.stdev(a4)),
              fmt(r["directions36"]["mean_angle"]), fmt(statistics.stdev(r["directions36"]["angles"])),
-             fmt(r["end_time"], 2), str(r.get("stop_reason")), str(r["wall_seconds"]),
+             fmt(1e3 * r["directions4"]["pile_height"], 1), fmt(1e3 * r["directions4"]["pile_radius"], 1),
+             fmt(cone_angle(r)), fmt(r["end_time"], 2), str(r.get("stop_reason")), str(r["wall_seconds"]),
              f"`{r['git_revision']}`"]) + " |")
     means4 = [r["directions4"]["mean_angle"] for r in piles]
     means36 = [r["directions36"]["mean_angle"] for r in piles]
@@ -62,7 +71,8 @@ def table(reading, piles):
             f"{fmt(statistics.stdev(means4))}°** (mean ± sd of the piles' 4-direction means), "
             f"{fmt(statistics.mean(all4))} ± {fmt(statistics.stdev(all4))}° over all "
             f"{len(all4)} directions (the study's way of quoting Table 2), "
-            f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions. "
+            f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions, "
+            f"cone angle atan(H/R) {fmt(statistics.mean([cone_angle(r) for r in piles]))}°. "
             f"Study: {STUDY_MEASURED[0]} ± {STUDY_MEASURED[1]}° measured, target {STUDY_TARGET}°; "
             f"difference {fmt(statistics.mean(means4) - STUDY_TARGET)}°.")
     else:

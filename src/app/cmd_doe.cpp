@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -173,6 +174,27 @@ void run_analyze(const AnalyzeArgs& args) {
   const Eigen::MatrixXd xd = numeric_columns(t, dummies, "dummy factor");
   const ModelSpec spec = make_model(factors, order);
   const int n = static_cast<int>(y.size());
+  // Responses the statistics cannot use: non-finite, too large to square, or all equal (an
+  // ANOVA of round-off would report noise as significant terms).
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(y[i])) {
+      throw Error(file + ": response '" + args.response + "' of run " + std::to_string(i + 1) +
+                  " is not a finite number; fix or remove that run");
+    }
+  }
+  if (n > 0) {
+    const double mean = y.mean();
+    const double total = (y.array() - mean).square().sum();
+    if (!std::isfinite(total)) {
+      throw Error(file + ": responses of '" + args.response + "' are too large to square (up to " +
+                  std::to_string(y.cwiseAbs().maxCoeff()) + "); rescale the column");
+    }
+    const double scale = std::max(1.0, std::fabs(mean));
+    if (y.maxCoeff() - y.minCoeff() <= 1e-12 * scale) {
+      throw Error(file + ": every response of '" + args.response + "' is " + std::to_string(mean) +
+                  ": no variation, so there is nothing to analyse (no term can be significant)");
+    }
+  }
   if (n < spec.parameter_count() || (args.reduce && n == spec.parameter_count())) {
     std::ostringstream msg;
     msg << file << ": the " << model_order_name(order) << " model of " << factors.size()
@@ -215,6 +237,16 @@ void run_analyze(const AnalyzeArgs& args) {
   std::optional<TargetSearch> search;
   TargetOptions topt;
   if (args.target_option && args.target_option->count() > 0) {
+    if (!std::isfinite(args.target)) throw Error("--target must be a finite number");
+    if (!std::isfinite(args.tolerance) || !(args.tolerance > 0.0)) {
+      throw Error("--tolerance must be a positive number");
+    }
+    if (args.solutions < 1 || args.solutions > 1000) {
+      throw Error("--solutions must lie in 1..1000");
+    }
+    for (double b : args.bounds) {
+      if (!std::isfinite(b)) throw Error("--bounds must be finite numbers");
+    }
     topt.target = args.target;
     topt.tolerance = args.tolerance;
     topt.seed = args.seed;

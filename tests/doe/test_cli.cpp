@@ -133,6 +133,42 @@ TEST(Cli, AnalyzeErrorsNameFileColumnAndRemedy) {
   EXPECT_NE(r.err.find("/nonexistent/t.csv: cannot open"), std::string::npos) << r.err;
 }
 
+TEST(Cli, AnalyzeSaysNoVariationAndRefusesNonFiniteTargets) {
+  // All responses equal: round-off must not come out as significant terms.
+  const std::string flat = temp_path("flat.csv");
+  {
+    std::ofstream f(flat);
+    f << "X2,X3,angle\n-1,-1,39.37\n1,-1,39.37\n-1,1,39.37\n1,1,39.37\n0,0,39.37\n";
+  }
+  Result r = run({"doe", "analyze", flat, "--factors", "X2,X3", "--response", "angle"});
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("no variation"), std::string::npos) << r.err << r.out;
+  EXPECT_EQ(r.out.find("F"), std::string::npos) << r.out;
+  std::remove(flat.c_str());
+
+  // Responses too large to square.
+  const std::string huge = temp_path("huge.csv");
+  {
+    std::ofstream f(huge);
+    f << "X2,angle\n-1,1e301\n1,-1e301\n0,2e301\n";
+  }
+  r = run({"doe", "analyze", huge, "--factors", "X2", "--response", "angle"});
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("too large to square"), std::string::npos) << r.err;
+  std::remove(huge.c_str());
+
+  for (const char* bad : {"nan", "inf"}) {
+    r = run({"doe", "analyze", kTable7, "--factors", "X2,X3,X5,X7", "--response", "angle",
+             "--model", "quadratic", "--target", bad});
+    EXPECT_NE(r.code, 0) << bad;
+    EXPECT_NE(r.err.find("--target must be a finite number"), std::string::npos) << r.err;
+  }
+  r = run({"doe", "analyze", kTable7, "--factors", "X2,X3,X5,X7", "--response", "angle", "--model",
+           "quadratic", "--target", "39.37", "--solutions", "0"});
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("--solutions must lie in 1..1000"), std::string::npos) << r.err;
+}
+
 TEST(Cli, AnalyzeReadsActualLevelsFromActualColumns) {
   // y = 10 + 2 A exactly, A coded -1..1 <-> A_actual 100..300.
   const std::string path = temp_path("actual.csv");
