@@ -2,6 +2,7 @@
 // clod validate SCENE: the same checks without running.
 #include <omp.h>
 
+#include <yaml-cpp/yaml.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,7 @@ struct RunOptions {
   long long warmup_steps = 0;
   std::string restart;
   bool overwrite = false;
+  bool allow_scene_change = false;
   bool quiet = false;
 };
 
@@ -79,6 +81,28 @@ RunWriterOptions section_options(const OutputSpec& out) {
   return w;
 }
 
+// The run's step count, refused when it cannot be run (overflow, or more than 10^12 steps).
+long long planned_steps(const SceneSpec& scene, const BuiltScene& built) {
+  const double planned = built.end_time / built.time_step;
+  if (!std::isfinite(planned) || planned > 1e12) {
+    throw SceneError(scene.file + ": simulation.end_time / time step = " + std::to_string(planned) +
+                     " steps: too many to run; check end_time and the materials (the time step "
+                     "is " +
+                     std::to_string(built.time_step) + " s)");
+  }
+  return std::llround(planned);
+}
+
+// Digest of the scene without what a restart may change (simulation.end_time, output).
+std::string physics_digest(const std::string& resolved) {
+  YAML::Node root = YAML::Load(resolved);
+  if (root["simulation"]) root["simulation"].remove("end_time");
+  root.remove("output");
+  YAML::Emitter out;
+  out << root;
+  return "fnv1a64:" + fnv1a_digest(out.c_str());
+}
+
 int run_scene(const RunOptions& o) {
   const SceneSpec scene = load_scene(o.scene, o.sets);
   BuiltScene built = build_scene(scene);
@@ -86,31 +110,43 @@ int run_scene(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   Simulation& sim = *built.simulation;
   const std::string digest = "fnv1a64:" + fnv1a_digest(scene.resolved);
-  if (o.restart.empty()) {
-    sim.initialize();
-  } else {
-    LoadedCheckpoint checkpoint = read_checkpoint(o.restart);
-    if (checkpoint.scene_digest != digest) {
-      std::fprintf(stderr,
-                   "note: %s was written for a different scene text (digest %s); "
-                   "continuing with %s\n",
-                   o.restart.c_str(), checkpoint.scene_digest.c_str(), scene.file.c_str());
-    }
-    sim.restore_state(std::move(checkpoint.state));
-  }
-
+  const std::string physics = physics_digest(scene.resolved);
+  // Everything that can refuse the run is checked before the output folder is touched.
   if (scene.mechanism && !o.restart.empty()) {
     throw SceneError(scene.mechanism->where +
                      ": --restart of a run with a mechanism is not supported yet (the MuJoCo "
                      "state is not in the checkpoint); rerun from the start");
   }
+  if (o.restart.empty()) {
+    sim.initialize();
+  } else {
+    LoadedCheckpoint checkpoint = read_checkpoint(o.restart);
+    if (checkpoint.physics_digest != physics && !o.allow_scene_change) {
+      throw SceneError(o.restart + ": was written for a different scene (" +
+                       checkpoint.physics_digest + ", this one " + physics +
+                       "); a restart may change only simulation.end_time and output. Restart "
+                       "with the scene that wrote it, or pass --allow-scene-change to continue "
+                       "anyway");
+    }
+    if (checkpoint.scene_digest != digest) {
+      std::fprintf(stderr, "note: %s: continuing with changed %s\n", o.restart.c_str(),
+                   checkpoint.physics_digest == physics ? "end_time or output settings"
+                                                        : "scene (--allow-scene-change)");
+    }
+    sim.restore_state(std::move(checkpoint.state));
+  }
+  const long long total_steps = planned_steps(scene, built);
+  if (sim.step_index() >= total_steps) {
+    throw SceneError(scene.file + ": simulation.end_time: " +
+                     (o.restart.empty() ? std::string("the run would have no step (end_time ") +
+                                              std::to_string(built.end_time) + " s, time step " +
+                                              std::to_string(built.time_step) + " s)"
+                                        : "the checkpoint is already at t = " +
+                                              std::to_string(sim.time()) + " s") +
+                     "; raise end_time");
+  }
   RunWriter writer(o.out, scene.resolved, section_options(scene.output), built.material_names,
                    o.overwrite);
-  const long long total_steps = std::llround(built.end_time / built.time_step);
-  if (sim.step_index() >= total_steps) {
-    throw SceneError(scene.file + ": simulation.end_time: the checkpoint is already at t = " +
-                     std::to_string(sim.time()) + " s; raise end_time to continue");
-  }
   nlohmann::json record = {
       {"clod_version", kVersion},
       {"git_revision", kGitRevision},
@@ -144,7 +180,7 @@ int run_scene(const RunOptions& o) {
   auto checkpoint = [&](const char* name) {
     ScopedPhase phase(sim.timers().output);
     std::filesystem::create_directories(checkpoints);
-    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest);
+    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest, physics);
   };
   const double half_dt = 0.5 * built.time_step;
   // The first output time after t (frames and checkpoints fall on multiples of their interval).
@@ -299,6 +335,9 @@ void register_run_command(CLI::App& app) {
   run->add_option("--restart", options->restart,
                   "Continue from a checkpoint (DIR/checkpoint/*.ckpt) of this scene");
   run->add_flag("--overwrite", options->overwrite, "Replace an earlier run in --out");
+  run->add_flag("--allow-scene-change", options->allow_scene_change,
+                "With --restart: continue even if the scene differs from the checkpoint's in "
+                "more than end_time and output");
   run->add_flag("--quiet,-q", options->quiet, "No progress output");
   run->callback([options] {
     const int code = report_errors([&] { return run_scene(*options); });
@@ -317,12 +356,19 @@ void register_validate_command(CLI::App& app) {
       const SceneSpec scene = load_scene(*scene_path, *sets);
       BuiltScene built = build_scene(scene);
       built.simulation->initialize();
+      const long long steps = planned_steps(scene, built);
+      if (steps < 1) {
+        throw SceneError(scene.file +
+                         ": simulation.end_time: the run would have no step (end_time " +
+                         std::to_string(built.end_time) + " s, time step " +
+                         std::to_string(built.time_step) + " s); raise end_time");
+      }
       std::printf(
           "%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
           "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
           scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
           scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
-          built.rayleigh_time, std::llround(built.end_time / built.time_step));
+          built.rayleigh_time, steps);
       return 0;
     });
     if (code != 0) throw CLI::RuntimeError(code);

@@ -80,13 +80,14 @@ class Reader {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const SimulationState& s,
-                      const std::string& digest) {
+void write_checkpoint(const std::string& path, const SimulationState& s, const std::string& digest,
+                      const std::string& physics_digest) {
   Writer w;
   for (char c : kMagic) w.value(c);
   w.value(kCheckpointFormat);
   w.text(kVersion);
   w.text(digest);
+  w.text(physics_digest);
   w.value(s.time);
   w.value(s.step);
   w.value(s.skin);
@@ -158,6 +159,7 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
                              "): restart it with that version, or start the run again");
   }
   out.scene_digest = r.text();
+  out.physics_digest = r.text();
   SimulationState& s = out.state;
   s.time = r.value<double>();
   s.step = r.value<std::int64_t>();

@@ -11,13 +11,16 @@ namespace clod {
 inline constexpr std::uint32_t kCheckpointFormat = 3;  // 3: payload checksum at the end
 
 /// Writes `state` (and the scene digest it belongs to) to `path` atomically.
+/// `scene_digest` is the digest of the scene as run; `physics_digest` that of the scene without
+/// simulation.end_time and output (what a restart may change).
 void write_checkpoint(const std::string& path, const SimulationState& state,
-                      const std::string& scene_digest);
+                      const std::string& scene_digest, const std::string& physics_digest);
 
 struct LoadedCheckpoint {
   SimulationState state;
   std::string clod_version;
   std::string scene_digest;
+  std::string physics_digest;
 };
 
 /// Reads a checkpoint; throws std::runtime_error naming the file and the problem.

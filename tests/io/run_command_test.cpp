@@ -145,6 +145,24 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   const auto resumed = last_frame(dir / "second" / "particles.csv");
   ASSERT_EQ(whole.size(), 1500u);
   EXPECT_EQ(whole, resumed);
+  // A restart that changes more than end_time and output is refused before anything is
+  // written, unless asked for.
+  const std::string ckpt = (dir / "first" / "checkpoint" / "final.ckpt").string();
+  EXPECT_EQ(run(scene + " --out " + (dir / "changed").string() + " --restart " + ckpt +
+                " --set interactions.0.static_friction=0.3"),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "changed"));
+  EXPECT_EQ(run(scene + " --out " + (dir / "changed").string() + " --restart " + ckpt +
+                " --set interactions.0.static_friction=0.3 --allow-scene-change"),
+            0);
+  // --overwrite of a finished run with a scene that has no step to run keeps the old run.
+  const std::string before = read(dir / "whole" / "particles.csv");
+  EXPECT_EQ(run(scene + " --out " + (dir / "whole").string() +
+                " --overwrite --set simulation.end_time=1e-9"),
+            2);
+  EXPECT_EQ(read(dir / "whole" / "particles.csv"), before);
+  EXPECT_TRUE(fs::exists(dir / "whole" / "run.json"));
+  EXPECT_TRUE(fs::exists(dir / "whole" / "checkpoint" / "latest.ckpt"));
   // One flipped bit anywhere in the payload is refused (the checksum), nothing is run.
   {
     fs::copy_file(dir / "first" / "checkpoint" / "final.ckpt", dir / "flipped.ckpt");
