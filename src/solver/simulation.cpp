@@ -157,7 +157,6 @@ void Simulation::rebuild() {
   pending_insertions_ = false;
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.resize(pairs);
-  pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
   pair_active_.assign(pairs, 0);
 }
@@ -173,8 +172,13 @@ void Simulation::compute_pair_forces(double history_dt) {
   const Particles& p = particles_;
   std::vector<ContactHistory>& history = neighbors_.history();
   const double gap_bound = cohesive_gap_bound_;
+  row_force_.resize(n);
+  row_torque_.resize(n);
 #pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
+    // The sums over i's own row, in row order: the reduce starts from them, so the result is
+    // the same as summing the stored pair outputs there, without reading them again.
+    Vec3 row_force, row_torque;
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const int mi = p.material[i];
@@ -213,9 +217,12 @@ void Simulation::compute_pair_forces(double history_dt) {
       pair_active_[k] = out.active ? 1 : 0;
       if (!out.active) continue;
       pair_force_[k] = out.force;
-      pair_torque_i_[k] = out.torque_i;
       pair_torque_j_[k] = out.torque_j;
+      row_force += out.force;
+      row_torque += out.torque_i;
     }
+    row_force_[i] = row_force;
+    row_torque_[i] = row_torque;
   }
 }
 
@@ -238,12 +245,7 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t end = std::min(n, (b + 1) * kWallBlock);
     for (std::size_t i = b * kWallBlock; i < end; ++i) {
-      Vec3 f, t;
-      for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
-        if (!pair_active_[k]) continue;
-        f += pair_force_[k];
-        t += pair_torque_i_[k];
-      }
+      Vec3 f = row_force_[i], t = row_torque_[i];
       for (std::uint32_t k : neighbors_.incoming(i)) {
         if (!pair_active_[k]) continue;
         f -= pair_force_[k];
@@ -449,7 +451,6 @@ void Simulation::restore_state(SimulationState state) {
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.assign(pairs, Vec3{});
-  pair_torque_i_.assign(pairs, Vec3{});
   pair_torque_j_.assign(pairs, Vec3{});
   pair_active_.assign(pairs, 0);
   pending_insertions_ = false;
