@@ -55,4 +55,7 @@ screening: {design: plackett-burman, runs: 12, alpha: 0.05}
 selection: {min_factors: 2, max_factors: 5}
 response_surface: {design: ccd, alpha: 2, centre_points: 6, reduce: true, reduce_alpha: 0.05}
 target: {angle: 39.37, tolerance: 0.01, solutions: 5}
-measure: {directions: 4}            # the study's four inclinometer directions
+# 36 directions, not the study's four: at the optimum the 4-direction mean of one pile scatters by
+# 2.1 deg between seeds, the 36-direction mean by 0.5 deg (docs/results/repose-at-optimum.md), and
+# X3's coded effect is 0.84 deg (Eq. 9). Set 4 to measure as the study's inclinometer did.
+measure: {directions: 36}
