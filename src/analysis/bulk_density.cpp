@@ -29,8 +29,8 @@ BulkDensity measure_bulk_density(const std::vector<DensitySphere>& spheres,
   BulkDensity r;
   r.floor = options.floor.value_or(floor);
   // Default: 5 mean diameters, or a fifth of the narrower side of a small bed.
-  const double margin = options.margin.value_or(
-      std::min(5.0 * diameter, 0.2 * std::min(hi.x - lo.x, hi.y - lo.y)));
+  const double margin =
+      options.margin.value_or(std::min(5.0 * diameter, 0.2 * std::min(hi.x - lo.x, hi.y - lo.y)));
   r.sample_min = {lo.x + margin, lo.y + margin, r.floor};
   r.sample_max = {hi.x - margin, hi.y - margin, r.floor};
   if (!(r.sample_max.x > r.sample_min.x) || !(r.sample_max.y > r.sample_min.y)) {

@@ -85,8 +85,8 @@ std::optional<FrictionLoad> parse_load(const YamlReader& r, const char* key) {
   const std::string s = r.text(key, "");
   if (s == "edem") return FrictionLoad::kEdem;
   if (s == "lammps") return FrictionLoad::kLammps;
-  r.fail(key, "unknown load '" + s +
-                  "'; use edem (4 E* a^3 / (3 R*)) or lammps (|F + 6 pi gamma R*|)");
+  r.fail(key,
+         "unknown load '" + s + "'; use edem (4 E* a^3 / (3 R*)) or lammps (|F + 6 pi gamma R*|)");
 }
 
 // simulation.stop.clog: the region is a mesh's bounding box (the mesh name is checked once the
@@ -576,8 +576,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
   for (std::size_t k = 0; k < interactions.size(); ++k) {
     const YamlReader r = interactions.at(k);
     r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
-                  "surface_energy", "rolling_model", "rolling_damping", "cohesion",
-                  "friction_load", "rolling_load", "gap_friction"});
+                  "surface_energy", "rolling_model", "rolling_damping", "cohesion", "friction_load",
+                  "rolling_load", "gap_friction"});
     InteractionSpec spec;
     spec.line = r.line();
     const YamlReader names = r.child("materials");

@@ -57,15 +57,19 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
 
 void Simulation::initialize() {
   if (initialized_) return;
-  double r_min = INFINITY;
-  for (double r : particles_.radius) r_min = std::min(r_min, r);
-  for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
-  r_min_ = std::isfinite(r_min) ? r_min : 5e-4;
+  r_min_ = smallest_radius();
   skin_ = settings_.skin > 0.0 ? settings_.skin : kSkinFloor * r_min_;
   initialized_ = true;
   if (!factories_.empty()) insert_due_particles();
   rebuild();
   compute_forces(0.0, false);  // initial forces; contact history is not advanced
+}
+
+double Simulation::smallest_radius() const {
+  double r_min = INFINITY;
+  for (double r : particles_.radius) r_min = std::min(r_min, r);
+  for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
+  return std::isfinite(r_min) ? r_min : 5e-4;  // no particle yet nor to come: any small value
 }
 
 double Simulation::adaptive_skin() const {
@@ -441,13 +445,9 @@ void Simulation::restore_state(SimulationState state) {
   for (std::size_t k = 0; k < factories_.size(); ++k) factories_[k].restore(state.factories[k]);
   for (MeshBody& body : meshes_) body.place(time_);
   mesh_contacts_.restore(std::move(state.mesh_contacts), meshes_);
-  double r_max = 0.0, r_min = INFINITY;
-  for (double r : particles_.radius) {
-    r_max = std::max(r_max, r);
-    r_min = std::min(r_min, r);
-  }
-  for (const ParticleFactory& f : factories_) r_min = std::min(r_min, f.spec().size.min_radius());
-  r_min_ = std::isfinite(r_min) ? r_min : 5e-4;
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  r_min_ = smallest_radius();
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.assign(pairs, Vec3{});

@@ -112,6 +112,8 @@ class Simulation {
   /// The skin for the next list when the scene sets none: long enough for about eight steps
   /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
   double adaptive_skin() const;
+  /// Smallest particle radius, present or to come from a factory (m).
+  double smallest_radius() const;
   void insert_due_particles();
   bool clear_of_tools(const Vec3& x, double r) const;
   void check_finite(double worst_displacement2) const;
