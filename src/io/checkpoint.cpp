@@ -138,6 +138,17 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
     throw std::runtime_error(path + ": not a Clod checkpoint");
   }
+  // The format first: a file from another format has another layout (format 2 had no digest),
+  // and calling it damaged would send the user looking for a fault that is not there.
+  std::uint32_t format = 0;
+  std::memcpy(&format, bytes.data() + sizeof kMagic, sizeof format);
+  if (format != kCheckpointFormat) {
+    throw std::runtime_error(path + ": checkpoint in format " + std::to_string(format) +
+                             "; this is Clod " + kVersion + ", which reads format " +
+                             std::to_string(kCheckpointFormat) +
+                             " only: restart it with the Clod that wrote it, or start the run "
+                             "again");
+  }
   const std::string stored = bytes.substr(bytes.size() - kDigest);
   bytes.resize(bytes.size() - kDigest);
   if (fnv1a_digest(bytes) != stored) {
@@ -149,10 +160,10 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   for (char c : kMagic) {
     if (r.value<char>() != c) throw std::runtime_error(path + ": not a Clod checkpoint");
   }
-  const auto format = r.value<std::uint32_t>();
+  r.value<std::uint32_t>();  // the format, checked above
   LoadedCheckpoint out;
   out.clod_version = r.text();
-  if (format != kCheckpointFormat || out.clod_version != kVersion) {
+  if (out.clod_version != kVersion) {
     throw std::runtime_error(path + ": checkpoint written by Clod " + out.clod_version +
                              " (format " + std::to_string(format) + "); this is Clod " + kVersion +
                              " (format " + std::to_string(kCheckpointFormat) +

@@ -192,9 +192,16 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
     const std::uint32_t other = 99;
     f.write(reinterpret_cast<const char*>(&other), sizeof other);
   }
-  EXPECT_EQ(run(scene + " --out " + (dir / "fourth").string() + " --restart " +
-                (dir / "first" / "checkpoint" / "final.ckpt").string()),
-            3);
+  // It is told as another format, not as damage (its checksum no longer matches either).
+  const std::string format_log = (dir / "format.log").string();
+  const std::string format_command = std::string(CLOD_BINARY) + " run " + scene + " --out " +
+                                     (dir / "fourth").string() + " --restart " +
+                                     (dir / "first" / "checkpoint" / "final.ckpt").string() +
+                                     " > " + format_log + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(format_command.c_str())), 3);
+  EXPECT_NE(read(format_log).find("checkpoint in format 99"), std::string::npos)
+      << read(format_log);
+  EXPECT_EQ(read(format_log).find("damaged"), std::string::npos) << read(format_log);
   EXPECT_FALSE(fs::exists(dir / "fourth" / "run.json"));
   // A damaged checkpoint is refused with a clear error, nothing is run.
   std::ofstream(dir / "bad.ckpt") << "CLODCKPT garbage";
