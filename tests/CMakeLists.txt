@@ -24,6 +24,7 @@ clod_test(validation_tests
   validation/incline_test.cpp
   validation/rolling_resistance_test.cpp
   validation/jkr_friction_test.cpp
+  validation/rolling_stick_test.cpp
   validation/energy_conservation_test.cpp
   validation/two_particle_symmetry_test.cpp
 )

@@ -33,6 +33,10 @@ struct ContactOutput {
   Vec3 force;     ///< on i (j gets -force)
   Vec3 torque_i;  ///< on i
   Vec3 torque_j;  ///< on j
+  /// Magnitudes (N m) of the `edem` rolling torques with `rolling_stick`, not in torque_i/_j:
+  /// the integrator applies their sum over a particle's contacts against its own spin, as dry
+  /// friction (spin_kick_with_dry_rolling), because only the sum can tell a spin to stop.
+  double rolling_i = 0.0, rolling_j = 0.0;
   bool active = false;
 };
 
@@ -89,8 +93,13 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
   double friction_load = elastic, rolling_load = elastic;
   if (p.cohesion != CohesionModel::kNone) {
     const double lammps = std::fabs(elastic + 6.0 * M_PI * p.surface_energy * c.r_eff);
-    friction_load = p.friction_load == FrictionLoad::kEdem ? repulsive : lammps;
-    rolling_load = p.rolling_load == FrictionLoad::kEdem ? repulsive : lammps;
+    const auto load = [&](FrictionLoad kind) {
+      return kind == FrictionLoad::kEdem
+                 ? repulsive
+                 : (kind == FrictionLoad::kLammps ? lammps : std::fabs(elastic));
+    };
+    friction_load = load(p.friction_load);
+    rolling_load = load(p.rolling_load);
   }
 
   // Without gap friction a contact in JKR's attractive range has only its normal force.
@@ -120,6 +129,11 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
       case RollingModel::kNone:
         break;
       case RollingModel::kConstantTorqueEdem:
+        if (p.rolling_stick) {
+          out.rolling_i = p.rolling_friction * rolling_load * c.arm_i;
+          out.rolling_j = p.rolling_friction * rolling_load * c.arm_j;
+          break;
+        }
         out.torque_i +=
             constant_rolling_torque(c.omega_i, p.rolling_friction, rolling_load, c.arm_i);
         out.torque_j +=

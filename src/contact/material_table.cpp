@@ -34,6 +34,7 @@ PairParams make_pair_params(const Material& a, const Material& b, const Interact
   p.friction_load = in.friction_load.value_or(own_source);
   p.rolling_load = in.rolling_load.value_or(p.friction_load);
   p.gap_friction = in.gap_friction;
+  p.rolling_stick = in.rolling_stick;
   p.tangential_damping_ratio = std::sqrt(4.0 * p.g_star / p.e_star);
   p.jkr_root_coef = std::sqrt(4.0 * M_PI * p.surface_energy / p.e_star);
   p.jkr_adhesion_coef = 4.0 * std::sqrt(M_PI * p.surface_energy * p.e_star);

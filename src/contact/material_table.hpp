@@ -31,7 +31,8 @@ struct Interaction {
   /// Load bounding the rolling torque; unset = the friction load (EDEM does not document a
   /// separate rolling load).
   std::optional<FrictionLoad> rolling_load;
-  bool gap_friction = true;  ///< friction and rolling resistance in the cohesive gap (delta < 0)
+  bool gap_friction = true;    ///< friction and rolling resistance in the cohesive gap (delta < 0)
+  bool rolling_stick = false;  ///< `edem` rolling torque that stops a spin but never reverses it
 };
 
 /// Effective moduli of two materials:

@@ -36,6 +36,10 @@ enum class FrictionLoad : std::uint8_t {
   /// LAMMPS' granular `jkr`: the net elastic force plus twice the pull-off force,
   /// L = |F + 6 pi gamma R*|; 6 pi gamma R* at zero net force.
   kLammps,
+  /// The net JKR normal force, L = |F_JKR| (elastic and adhesive, without damping): EDEM's
+  /// rolling friction documentation writes its torque with "the normal force" F_n; about the
+  /// weight a contact carries in a pile at rest, a few percent of the others there.
+  kNet,
 };
 
 /// Everything the contact law needs about a material pair. SI units throughout.
@@ -55,6 +59,10 @@ struct PairParams {
   /// JKR contact radius has it; false: only while the spheres overlap (delta >= 0), the spring
   /// forgotten in the gap (another reading of EDEM's "same calculations as Hertz-Mindlin").
   bool gap_friction = true;
+  /// The `edem` rolling torque as dry friction that can hold (ContactOutput::rolling_i/_j,
+  /// applied by the integrator: it stops a spin, never reverses it). false (the default): as
+  /// EDEM's documentation writes it, along the current spin, which chatters at rest.
+  bool rolling_stick = false;
   /// Derived (set by make_pair_params): |delta_c|^3 / R* (m^2), so the hot loop tests the end of
   /// the cohesive range as -delta^3 > jkr_range_coef R* without a cube root.
   double jkr_range_coef = 0.0;

@@ -99,6 +99,7 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const s
   w.vector(p.angular_velocity);
   w.vector(p.force);
   w.vector(p.torque);
+  w.vector(p.rolling_resistance);
   w.vector(p.radius);
   w.vector(p.mass);
   w.vector(p.inertia);
@@ -183,6 +184,7 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   p.angular_velocity = r.vector<Vec3>();
   p.force = r.vector<Vec3>();
   p.torque = r.vector<Vec3>();
+  p.rolling_resistance = r.vector<double>();
   p.radius = r.vector<double>();
   p.mass = r.vector<double>();
   p.inertia = r.vector<double>();
@@ -208,8 +210,8 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   s.mesh_contacts.world_at_build = r.vector<Vec3>();
   if (!r.done()) throw std::runtime_error(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
-  for (std::size_t size :
-       {p.velocity.size(), p.radius.size(), p.id.size(), s.reference_position.size()}) {
+  for (std::size_t size : {p.velocity.size(), p.radius.size(), p.id.size(),
+                           p.rolling_resistance.size(), s.reference_position.size()}) {
     if (size != n)
       throw std::runtime_error(path + ": inconsistent particle arrays; the file is damaged");
   }

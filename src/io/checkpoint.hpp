@@ -8,7 +8,8 @@
 
 namespace clod {
 
-inline constexpr std::uint32_t kCheckpointFormat = 3;  // 3: payload checksum at the end
+// 3: payload checksum at the end; 4: the particles' dry rolling resistance.
+inline constexpr std::uint32_t kCheckpointFormat = 4;
 
 /// Writes `state` (and the scene digest it belongs to) to `path` atomically.
 /// `scene_digest` is the digest of the scene as run; `physics_digest` that of the scene without

@@ -85,8 +85,9 @@ std::optional<FrictionLoad> parse_load(const YamlReader& r, const char* key) {
   const std::string s = r.text(key, "");
   if (s == "edem") return FrictionLoad::kEdem;
   if (s == "lammps") return FrictionLoad::kLammps;
-  r.fail(key,
-         "unknown load '" + s + "'; use edem (4 E* a^3 / (3 R*)) or lammps (|F + 6 pi gamma R*|)");
+  if (s == "net") return FrictionLoad::kNet;
+  r.fail(key, "unknown load '" + s +
+                  "'; use edem (4 E* a^3 / (3 R*)), lammps (|F + 6 pi gamma R*|) or net (|F|)");
 }
 
 // simulation.stop.clog: the region is a mesh's bounding box (the mesh name is checked once the
@@ -577,7 +578,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     const YamlReader r = interactions.at(k);
     r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
                   "surface_energy", "rolling_model", "rolling_damping", "cohesion", "friction_load",
-                  "rolling_load", "gap_friction"});
+                  "rolling_load", "gap_friction", "rolling_stick"});
     InteractionSpec spec;
     spec.line = r.line();
     const YamlReader names = r.child("materials");
@@ -596,6 +597,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     v.friction_load = parse_load(r, "friction_load");
     v.rolling_load = parse_load(r, "rolling_load");
     v.gap_friction = r.boolean("gap_friction", true);
+    v.rolling_stick = r.boolean("rolling_stick", v.rolling_stick);
     scene.interactions.push_back(spec);
   }
 

@@ -14,6 +14,7 @@ std::size_t Particles::add(const ParticleSpec& spec, double density, std::int64_
   angular_velocity.push_back(spec.angular_velocity);
   force.push_back({});
   torque.push_back({});
+  rolling_resistance.push_back(0.0);
   radius.push_back(r);
   mass.push_back(m);
   inertia.push_back(inertia_value);
@@ -41,6 +42,7 @@ void Particles::reorder(std::span<const std::size_t> order) {
   gather(angular_velocity, order);
   gather(force, order);
   gather(torque, order);
+  gather(rolling_resistance, order);
   gather(radius, order);
   gather(mass, order);
   gather(inertia, order);

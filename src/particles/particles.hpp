@@ -25,6 +25,10 @@ class Particles {
   std::vector<Vec3> position, velocity, angular_velocity, force, torque;
   std::vector<double> radius, mass, inertia;  // kg, kg m^2 (solid sphere: 2/5 m R^2)
   std::vector<double> inv_mass, inv_inertia;
+  /// N m: the dry rolling resistance of the last force evaluation (the sum over the particle's
+  /// contacts of the `edem` rolling torques with rolling_stick), applied with `torque` at each
+  /// half kick of the spin.
+  std::vector<double> rolling_resistance;
   std::vector<int> material, tag;
   std::vector<std::int64_t> id;
 

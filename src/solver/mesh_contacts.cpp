@@ -344,8 +344,11 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
     ++result.contacts;
     result.force += out.force;
     result.torque += out.torque_i;
-    // Reaction on the tool: -F at the contact point, minus the rolling couple.
-    const Vec3 couple = out.torque_i - cross(c.closest.point - x, out.force);
+    result.rolling += out.rolling_i;
+    // Reaction on the tool: -F at the contact point, minus the rolling couple (the dry rolling
+    // resistance taken against the particle's spin at this moment).
+    const Vec3 couple = out.torque_i - out.rolling_i * normalized_or_zero(in.omega_i) -
+                        cross(c.closest.point - x, out.force);
     mesh_force[c.mesh] -= out.force;
     mesh_torque[c.mesh] += cross(c.closest.point - body.reference_point(), -out.force) - couple;
   }

@@ -36,7 +36,8 @@ struct MeshContactSlot {
 
 /// What the contacts of one particle did this step.
 struct MeshContactResult {
-  Vec3 force, torque;  ///< on the particle
+  Vec3 force, torque;    ///< on the particle
+  double rolling = 0.0;  ///< dry rolling resistance on the particle (N m, ContactOutput::rolling_i)
   int contacts = 0;
 };
 

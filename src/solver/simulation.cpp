@@ -162,6 +162,7 @@ void Simulation::rebuild() {
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.resize(pairs);
   pair_torque_j_.resize(pairs);
+  pair_rolling_j_.resize(pairs);
   pair_active_.assign(pairs, 0);
 }
 
@@ -178,11 +179,13 @@ void Simulation::compute_pair_forces(double history_dt) {
   const double gap_bound = cohesive_gap_bound_;
   row_force_.resize(n);
   row_torque_.resize(n);
+  row_rolling_.resize(n);
 #pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
     // The sums over i's own row, in row order: the reduce starts from them, so the result is
     // the same as summing the stored pair outputs there, without reading them again.
     Vec3 row_force, row_torque;
+    double row_rolling = 0.0;
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const int mi = p.material[i];
@@ -222,11 +225,14 @@ void Simulation::compute_pair_forces(double history_dt) {
       if (!out.active) continue;
       pair_force_[k] = out.force;
       pair_torque_j_[k] = out.torque_j;
+      pair_rolling_j_[k] = out.rolling_j;
       row_force += out.force;
       row_torque += out.torque_i;
+      row_rolling += out.rolling_i;
     }
     row_force_[i] = row_force;
     row_torque_[i] = row_torque;
+    row_rolling_[i] = row_rolling;
   }
 }
 
@@ -250,10 +256,12 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
     const std::size_t end = std::min(n, (b + 1) * kWallBlock);
     for (std::size_t i = b * kWallBlock; i < end; ++i) {
       Vec3 f = row_force_[i], t = row_torque_[i];
+      double rolling = row_rolling_[i];
       for (std::uint32_t k : neighbors_.incoming(i)) {
         if (!pair_active_[k]) continue;
         f -= pair_force_[k];
         t += pair_torque_j_[k];
+        rolling += pair_rolling_j_[k];
       }
       const double r = p.radius[i];
       for (std::size_t w = 0; w < walls; ++w) {
@@ -277,6 +285,7 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
         const ContactOutput out = evaluate_contact(params, c, history, history_dt);
         f += out.force;
         t += out.torque_i;
+        rolling += out.rolling_i;
         wall_block_force_[b * walls + w] -= out.force;
       }
       if (meshes_count > 0) {
@@ -285,12 +294,15 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
             &mesh_block_force_[b * meshes_count], &mesh_block_torque_[b * meshes_count]);
         f += mesh.force;
         t += mesh.torque;
+        rolling += mesh.rolling;
       }
       p.force[i] = f;
       p.torque[i] = t;
+      p.rolling_resistance[i] = rolling;
       if (kick) {
         p.velocity[i] += half_dt * (f * p.inv_mass[i] + g);
-        p.angular_velocity[i] += (half_dt * p.inv_inertia[i]) * t;
+        p.angular_velocity[i] = spin_kick_with_dry_rolling(p.angular_velocity[i], t, rolling,
+                                                           half_dt * p.inv_inertia[i]);
       }
     }
   }
@@ -312,7 +324,8 @@ void Simulation::step() {
 #pragma omp parallel for reduction(top_two : moved) schedule(static) if (n > kParallelMinimum)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
-      p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
+      p.angular_velocity[i] = spin_kick_with_dry_rolling(
+          p.angular_velocity[i], p.torque[i], p.rolling_resistance[i], 0.5 * dt * p.inv_inertia[i]);
       p.position[i] += dt * p.velocity[i];
       const double d2 = norm2(p.position[i] - x0[i]);
       // NaN compares false: map it above any real value so a broken state cannot hide.
@@ -452,6 +465,7 @@ void Simulation::restore_state(SimulationState state) {
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.assign(pairs, Vec3{});
   pair_torque_j_.assign(pairs, Vec3{});
+  pair_rolling_j_.assign(pairs, 0.0);
   pair_active_.assign(pairs, 0);
   pending_insertions_ = false;
   initialized_ = true;

@@ -144,10 +144,11 @@ class Simulation {
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
   std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
-  std::vector<Vec3> pair_force_, pair_torque_j_;  // per neighbour pair (the j side's share)
-  std::vector<Vec3> row_force_, row_torque_;      // per particle: the sums over its own row
-  std::vector<std::uint8_t> pair_active_;         // per neighbour pair: outputs valid this step
-  double cohesive_gap_bound_ = 0.0;               // largest JKR range of any pair (m)
+  std::vector<Vec3> pair_force_, pair_torque_j_;      // per neighbour pair (the j side's share)
+  std::vector<Vec3> row_force_, row_torque_;          // per particle: the sums over its own row
+  std::vector<double> pair_rolling_j_, row_rolling_;  // dry rolling resistance (N m), likewise
+  std::vector<std::uint8_t> pair_active_;             // per neighbour pair: outputs valid this step
+  double cohesive_gap_bound_ = 0.0;                   // largest JKR range of any pair (m)
 };
 
 }  // namespace clod

@@ -4,11 +4,11 @@
 // than the punch went), a second invocation reruns nothing, and the report is drawn.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -90,13 +90,20 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
   EXPECT_GT(m["disturbance"]["displaced"].get<int>(), 10);
   EXPECT_GT(m["velocity"]["at_exit"]["max_speed"].get<double>(), 0.01);
 
-  // A second run with the same inputs measures again without rerunning anything.
-  const auto t0 = std::chrono::steady_clock::now();
+  // A second run with the same inputs measures again without rerunning anything: it says so,
+  // and no run record is rewritten (a wall-clock bound would fail on a busy machine).
+  std::map<std::string, fs::file_time_type> written;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (e.path().filename() == "run.json") written[e.path().string()] = e.last_write_time();
+  }
+  ASSERT_FALSE(written.empty());
   const std::string again = run(args + " --no-report", status);
   ASSERT_EQ(status, 0) << again;
   EXPECT_NE(again.find("reusing the bed"), std::string::npos) << again;
   EXPECT_NE(again.find("pass already done"), std::string::npos) << again;
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  for (const auto& [path, time] : written) {
+    EXPECT_EQ(fs::last_write_time(path), time) << path << " was rewritten";
+  }
 
   // The report (needs Debian's python3-matplotlib and python3-markdown).
   if (std::system("/usr/bin/python3 -c 'import matplotlib, markdown' 2>/dev/null") == 0) {

@@ -115,6 +115,20 @@ TEST(JkrFrictionLoad, RollingTorqueTakesTheFrictionLoadUnlessToldOtherwise) {
   EXPECT_NEAR(-evaluate_contact(split, c, h2, 1e-5).torque_i.y / (mu_r * 6 * pgr * kR), 1.0, 1e-9);
 }
 
+TEST(JkrFrictionLoad, NetLoadIsTheJkrForceItself) {
+  // rolling_load / friction_load: net takes |F_JKR|: zero at zero net force, 8/3 pi gamma R* at
+  // touch (16/3 repulsive - 8 adhesive), 3 pi gamma R* at the maximum tension.
+  const Material soil = test::soil();
+  const double mu = 0.49, r_eff = 0.5 * kR;
+  const PairParams net = make_pair_params(soil, soil, cohesive(mu, 0.0, FrictionLoad::kNet));
+  const double pgr = M_PI * kGamma * r_eff;
+  const double a0 = std::cbrt(9 * M_PI * kGamma * r_eff * r_eff / net.e_star);
+  EXPECT_LT(sliding_force(net, overlap_of(a0, net, r_eff), r_eff), 1e-9 * mu * pgr);
+  EXPECT_NEAR(sliding_force(net, 0.0, r_eff) / (mu * 8.0 / 3.0 * pgr), 1.0, 1e-9);
+  const double a_t = std::cbrt(2.25 * M_PI * kGamma * r_eff * r_eff / net.e_star);
+  EXPECT_NEAR(sliding_force(net, overlap_of(a_t, net, r_eff), r_eff) / (mu * 3 * pgr), 1.0, 1e-7);
+}
+
 TEST(JkrFrictionLoad, WithoutGapFrictionAContactInTheGapHasOnlyItsNormalForce) {
   const Material soil = test::soil();
   const double r_eff = 0.5 * kR;
