@@ -54,6 +54,7 @@ target_link_libraries(clod_holeform PUBLIC clod_io clod_analysis nlohmann_json::
 
 add_library(clod_app STATIC
   app/clog_monitor.cpp
+  app/creep_monitor.cpp
   app/cmd_repose.cpp
   app/cmd_density.cpp
   app/cmd_run.cpp

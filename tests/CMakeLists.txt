@@ -47,6 +47,7 @@ clod_test(solver_tests
 clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
+  io/creep_stop_test.cpp
 )
 add_dependencies(io_tests clod)
 

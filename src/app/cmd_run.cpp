@@ -14,6 +14,7 @@
 
 #include "app/clog_monitor.hpp"
 #include "app/commands.hpp"
+#include "app/creep_monitor.hpp"
 #include "app/mechanism_run.hpp"
 #include "app/progress.hpp"
 #include "io/atomic_file.hpp"
@@ -207,6 +208,7 @@ int run_scene(const RunOptions& o) {
       stop ? (stop->check_interval > 0.0 ? stop->check_interval : 0.01 * built.end_time) : 0.0;
   double next_stop_check = stop ? next_after(sim.time(), stop_interval) : INFINITY;
   std::optional<ClogMonitor> clog;
+  CreepMonitor creep_monitor;
   if (stop && stop->clog) clog.emplace(*stop->clog, sim);
   std::string stop_reason = "end_time";
   Progress progress(built.end_time, o.quiet);
@@ -247,7 +249,11 @@ int run_scene(const RunOptions& o) {
           stop_reason = "clogged";
           break;
         }
-        if (sim.time() >= stop->after - half_dt && sim.factories_finished() && energy < limit) {
+        // The creep snapshot is taken at every check, so that its interval is one check.
+        const double creep = stop->creep_speed > 0.0 ? creep_monitor.check(sim) : -1.0;
+        const bool still = stop->creep_speed <= 0.0 || (creep >= 0.0 && creep < stop->creep_speed);
+        if (sim.time() >= stop->after - half_dt && sim.factories_finished() && energy < limit &&
+            still) {
           stop_reason = clog && clog->holds_mass_at_rest(sim) ? "clogged" : "settled";
           break;
         }
@@ -276,6 +282,10 @@ int run_scene(const RunOptions& o) {
   record["status"] = "finished";
   record["stop_reason"] = stop_reason;
   if (clog) record["clog"] = clog->json();
+  if (stop && stop->creep_speed > 0.0) {
+    record["creep"] = {{"speed_limit", stop->creep_speed},
+                       {"median_speed_at_last_check", creep_monitor.last_speed()}};
+  }
   record["finished"] = utc_now();
   record["final"] = state_json(sim);
   record["frames"] = writer.frames();

@@ -150,8 +150,8 @@ SimulationSpec parse_simulation(const YamlReader& r) {
   if (s.sort_every < 1) r.fail("sort_every", "must be at least 1");
   if (r.has("stop")) {
     const YamlReader stop = r.child("stop");
-    stop.allow_only(
-        {"kinetic_energy", "kinetic_energy_per_particle", "after", "check_interval", "clog"});
+    stop.allow_only({"kinetic_energy", "kinetic_energy_per_particle", "after", "check_interval",
+                     "clog", "creep_speed"});
     StopSpec spec;
     spec.kinetic_energy = stop.non_negative("kinetic_energy", 0.0);
     spec.kinetic_energy_per_particle = stop.non_negative("kinetic_energy_per_particle", 0.0);
@@ -163,6 +163,7 @@ SimulationSpec parse_simulation(const YamlReader& r) {
     }
     spec.after = stop.non_negative("after", 0.0);
     spec.check_interval = stop.non_negative("check_interval", 0.0);
+    spec.creep_speed = stop.non_negative("creep_speed", 0.0);
     s.stop = spec;
   }
   return s;

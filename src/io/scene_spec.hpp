@@ -37,6 +37,9 @@ struct StopSpec {
   double after = 0.0;                        ///< s
   double check_interval = 0.0;               ///< s; 0 = every 1 % of end_time
   std::optional<ClogSpec> clog;              ///< clog detection; empty = none
+  /// m/s; > 0: settled also needs the median particle displacement between two checks, over
+  /// the time between them, below this speed (a creeping pile has little kinetic energy)
+  double creep_speed = 0.0;
 };
 
 struct SimulationSpec {

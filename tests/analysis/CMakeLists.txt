@@ -12,6 +12,7 @@ add_executable(analysis_tests
   repose_angle_test.cpp
   hole_metrics_test.cpp
   bulk_density_test.cpp
+  creep_test.cpp
 )
 target_link_libraries(analysis_tests PRIVATE clod_analysis GTest::gtest_main)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
