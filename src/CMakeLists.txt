@@ -47,6 +47,7 @@ add_subdirectory(mbd)
 add_library(clod_holeform STATIC
   holeform/seeder.cpp
   holeform/experiment.cpp
+  holeform/devices.cpp
   holeform/pass_scene.cpp
   holeform/pass_metrics.cpp
 )

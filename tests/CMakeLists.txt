@@ -46,6 +46,7 @@ clod_test(solver_tests
 clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
+  io/punch_shapes_test.cpp
 )
 add_dependencies(io_tests clod)
 
@@ -65,6 +66,7 @@ if(TARGET clod_mbd)
     mbd/seeder_test.cpp
     mbd/holeform_command_test.cpp
     mbd/mechanism_scene_test.cpp
+    mbd/holeform_devices_test.cpp
   )
   target_link_libraries(mbd_tests PRIVATE clod_mbd clod_holeform)
   add_dependencies(mbd_tests clod)

@@ -1,4 +1,4 @@
-// clod holeform EXPERIMENT.yaml --out DIR [--device square|cone|bionic|all]: the study's
+// clod holeform EXPERIMENT.yaml --out DIR [--device NAME|all]: the study's
 // hole-forming comparison. Builds the layered bed once (DIR/bed, reused while it is there),
 // then per device writes the seeder's MJCF model and the pass scene (DIR/DEVICE/seeder.xml,
 // pass.yaml), runs the pass with `clod run` (DIR/DEVICE/), measures it (metrics.json) and
@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include "analysis/bulk_density.hpp"
 #include "analysis/hole_metrics.hpp"
 #include "app/cmd_report.hpp"
+#include "geometry/stl.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
@@ -102,14 +104,15 @@ std::vector<BedParticle> to_bed(const std::vector<CsvParticle>& rows) {
 
 int run_holeform(const HoleformArgs& a) {
   const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
-  std::vector<std::string> devices = x.devices;
-  if (a.device != "all") {
-    punch_shape_of(a.device, "--device");
-    devices = {a.device};
-  }
+  std::vector<const HoleformDevice*> devices;
+  for (const HoleformDevice& d : x.devices)
+    if (a.device == "all" || a.device == d.name) devices.push_back(&d);
+  if (devices.empty()) find_device(x, a.device, "--device");  // throws, listing the names
   const int threads = a.threads > 0 ? a.threads : x.threads;
   const fs::path out(a.out);
   fs::create_directories(out);
+
+  const std::string bed_scene = x.bed_scene;
 
   // The bed, built once and shared by every device.
   std::string bed_csv = a.bed;
@@ -119,17 +122,17 @@ int run_holeform(const HoleformArgs& a) {
     if (finished_run(bed_dir)) {
       std::printf("clod holeform: reusing the bed in %s\n", bed_dir.c_str());
     } else {
-      std::printf("clod holeform: building the bed (%s) ...\n", x.bed_scene.c_str());
+      std::printf("clod holeform: building the bed (%s) ...\n", bed_scene.c_str());
       std::fflush(stdout);
       fs::create_directories(bed_dir);
-      run_clod(x.bed_scene, bed_dir, threads, out / "bed.log");
+      run_clod(bed_scene, bed_dir, threads, out / "bed.log");
     }
   }
-  BedInfo bed = describe_bed(x.bed_scene, bed_csv);
+  BedInfo bed = describe_bed(bed_scene, bed_csv);
   const std::vector<CsvParticle> bed_rows = read_particle_csv_last_time(bed.csv);
   const std::vector<BedParticle> settled = to_bed(bed_rows);
   bed.surface = bed_surface_height(settled);
-  const BulkDensity density = bed_bulk_density(x.bed_scene, bed_rows);
+  const BulkDensity density = bed_bulk_density(bed_scene, bed_rows);
   const Vec3 hole{0.5 * (bed.bin_min.x + bed.bin_max.x), 0.5 * (bed.bin_min.y + bed.bin_max.y),
                   bed.surface};
   SeederLayout layout;
@@ -138,6 +141,36 @@ int run_holeform(const HoleformArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw SceneError(x.file + ": " + e.what());
   }
+  // Per device: the seeder with its own envelope and when the whole punch (not only the axis
+  // point at its tip) meets the soil. All passes share one span, from the earliest contact to
+  // the latest, so that every device's times sit on one clock and none starts in the soil;
+  // over all the experiment's devices, so that running one (--device) gives it the same pass.
+  struct DevicePass {
+    const HoleformDevice* device;
+    SeederParams seeder;
+    SeederLayout layout;
+  };
+  std::vector<DevicePass> passes;
+  double first = layout.enter_time, last = layout.exit_time;
+  for (const HoleformDevice& d : x.devices) {
+    const HoleformDevice* device = &d;
+    DevicePass pass{device, seeder_for_device(x.seeder, *device), {}};
+    try {
+      pass.layout = layout_seeder(pass.seeder, bed.surface, hole);
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(x.file + ": devices: " + device->name + ": " + e.what());
+    }
+    const SoilContact contact = punch_soil_contact(pass.seeder, pass.layout, device->mesh.vertices);
+    pass.layout.contact_enter_time = contact.enter;
+    pass.layout.contact_exit_time = contact.exit;
+    first = std::min(first, contact.enter);
+    last = std::max(last, contact.exit);
+    passes.push_back(pass);
+  }
+  const double start = std::max(0.0, first - x.seeder.lead_time);
+  const double end = last + x.seeder.after_exit;
+  set_span(x.seeder, layout, start, end);
+  for (DevicePass& pass : passes) set_span(pass.seeder, pass.layout, start, end);
   std::printf(
       "  bed: %zu particles, surface at %.1f mm; the tip enters the soil at %.3f s, is lowest at "
       "%.3f s, leaves at %.3f s (simulated %.3f-%.3f s)\n",
@@ -148,7 +181,10 @@ int run_holeform(const HoleformArgs& a) {
   all["clod_version"] = kVersion;
   all["git_revision"] = kGitRevision;
   all["experiment"] = x.file;
-  all["bed"] = {{"scene", x.bed_scene},
+  all["bed"] = {{"scene", bed_scene},
+                {"bin",
+                 {{"min", {bed.bin_min.x, bed.bin_min.y, bed.bin_min.z}},
+                  {"max", {bed.bin_max.x, bed.bin_max.y, bed.bin_max.z}}}},
                 {"csv", bed.csv},
                 {"particles", settled.size()},
                 {"surface", bed.surface},
@@ -175,26 +211,38 @@ int run_holeform(const HoleformArgs& a) {
     } catch (const std::exception&) {
     }
   }
-  for (const std::string& device : devices) {
-    const fs::path dir = out / device;
+  for (const DevicePass& pass : passes) {
+    if (std::find(devices.begin(), devices.end(), pass.device) == devices.end()) continue;
+    const HoleformDevice* device = pass.device;
+    const SeederParams& seeder = pass.seeder;
+    const SeederLayout& device_layout = pass.layout;
+    const fs::path dir = out / device->name;
     fs::create_directories(dir);
-    const std::string mjcf = seeder_mjcf(x.seeder, layout);
-    const std::string scene = pass_scene_yaml(x, bed, device, layout, "seeder.xml");
+    const std::string mjcf = seeder_mjcf(seeder, device_layout);
+    const std::string scene = pass_scene_yaml(x, bed, *device, seeder, device_layout, "seeder.xml");
+    // An STL device's punch travels with the pass (in the punch frame, exact ASCII), so that
+    // the folder records what ran and a changed file counts as a changed input.
+    const std::string punch_stl =
+        device->punch ? std::string()
+                      : format_stl(device->mesh, {StlFormat::ascii, 1.0, device->name});
     const bool same_inputs = fs::exists(dir / "pass.yaml") &&
                              read_text(dir / "pass.yaml") == scene &&
-                             read_text(dir / "seeder.xml") == mjcf;
+                             read_text(dir / "seeder.xml") == mjcf &&
+                             (device->punch || read_text(dir / kPassPunchStl) == punch_stl);
     if (same_inputs && finished_run(dir)) {
-      std::printf("clod holeform: %s: pass already done, measuring it again\n", device.c_str());
+      std::printf("clod holeform: %s: pass already done, measuring it again\n",
+                  device->name.c_str());
     } else {
       write_file_atomically(dir / "seeder.xml", mjcf);
+      if (!device->punch) write_file_atomically(dir / kPassPunchStl, punch_stl);
       write_file_atomically(dir / "pass.yaml", scene);
-      std::printf("clod holeform: %s: running the pass ...\n", device.c_str());
+      std::printf("clod holeform: %s: running the pass ...\n", device->name.c_str());
       std::fflush(stdout);
       run_clod((dir / "pass.yaml").string(), dir, threads, dir / "run.log");
     }
-    nlohmann::json m = measure_pass(dir.string(), device, x, layout);
+    nlohmann::json m = measure_pass(dir.string(), *device, x, device_layout);
     write_file_atomically(dir / "metrics.json", m.dump(2) + "\n");
-    all["devices"][device] = m;
+    all["devices"][device->name] = m;
   }
   write_file_atomically(out / "metrics.json", all.dump(2) + "\n");
   const std::string table = comparison_table(all["devices"]);
@@ -216,8 +264,8 @@ void register_holeform_command(CLI::App& app) {
   c->add_option("experiment", a->experiment, "Experiment file (scenes/holeform/*.yaml)")
       ->required();
   c->add_option("--out,-o", a->out, "Output folder")->required();
-  c->add_option("--device", a->device, "square, cone, bionic or all (default: the file's list)")
-      ->check(CLI::IsMember({"square", "cone", "bionic", "all"}));
+  c->add_option("--device", a->device,
+                "One device of the file's devices: list by its name, or all (default)");
   c->add_option("--set", a->sets, "Override an experiment entry: KEY.PATH=VALUE (repeatable)");
   c->add_option("--bed", a->bed, "Use this settled bed (particles.csv) instead of building one");
   c->add_option("--threads,-j", a->threads, "OpenMP threads per pass (default: all cores)");

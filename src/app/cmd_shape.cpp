@@ -9,8 +9,11 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "geometry/immersion.hpp"
+#include "geometry/punch_spec.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "geometry/triangle_mesh.hpp"
@@ -29,29 +32,38 @@ struct ShapeOptions {
   double scale = 1.0;
   double length = 0, width = 0, thickness = 0, height = 0, radius = 0;
   double top_diameter = 0, bottom_diameter = 0, wall_thickness = 0;
-  double tip_length = 0, tip_thickness = 0, inclination_deg = 0, wheel_radius = 0;
+  double tip_length = 0, tip_width = 0, tip_thickness = 0, inclination_deg = 0, wheel_radius = 0;
   int segments = 0, rings = 0, stations = 0;
+  std::string mapping;
   std::vector<int> divisions;
+  std::vector<double> immersion;  // depths from the tip (m) to measure the immersed part at
   std::map<std::string, CLI::Option*> given;  // parameter options, by name without "--"
 };
 
 // Which parameters each kind takes (the rest are refused, so a typo'd kind/parameter pair
-// cannot silently fall back to a default).
+// cannot silently fall back to a default). The punches' come from geometry/punch_spec, with
+// dashes for underscores.
+std::string dashed(std::string key) {
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
+}
+
 const std::map<std::string, std::vector<std::string>>& kind_parameters() {
-  static const std::map<std::string, std::vector<std::string>> table{
-      {"plate", {"length", "width", "thickness", "divisions"}},
-      {"box", {"length", "width", "height", "wall-thickness"}},
-      {"cylinder", {"radius", "height", "segments"}},
-      {"funnel", {"top-diameter", "bottom-diameter", "height", "segments", "rings"}},
-      {"punch-square",
-       {"length", "width", "thickness", "tip-length", "inclination-deg", "wheel-radius"}},
-      {"punch-cone",
-       {"length", "width", "thickness", "tip-length", "segments", "inclination-deg",
-        "wheel-radius"}},
-      {"punch-bionic",
-       {"length", "width", "thickness", "tip-thickness", "stations", "inclination-deg",
-        "wheel-radius"}},
-  };
+  static const std::map<std::string, std::vector<std::string>> table = [] {
+    std::map<std::string, std::vector<std::string>> t{
+        {"plate", {"length", "width", "thickness", "divisions"}},
+        {"box", {"length", "width", "height", "wall-thickness"}},
+        {"cylinder", {"radius", "height", "segments"}},
+        {"funnel", {"top-diameter", "bottom-diameter", "height", "segments", "rings"}},
+    };
+    for (PunchKind k : {PunchKind::square, PunchKind::cone, PunchKind::bionic}) {
+      std::vector<std::string>& keys = t[std::string("punch-") + punch_kind_name(k)];
+      for (const std::string& key : punch_keys(k)) keys.push_back(dashed(key));
+      for (const char* extra : {"inclination-deg", "wheel-radius", "immersion"})
+        keys.push_back(extra);
+    }
+    return t;
+  }();
   return table;
 }
 
@@ -60,10 +72,7 @@ std::string defaults_text() {
   const OpenBoxParams box;
   const CylinderParams cyl;
   const FunnelParams funnel;
-  const SquarePunchParams square;
-  const ConePunchParams cone;
-  const BionicPunchParams bionic;
-  char buffer[2048];
+  char buffer[1024];
   std::snprintf(
       buffer, sizeof buffer,
       "Kinds and their defaults (SI metres; see docs/shapes.md):\n"
@@ -72,21 +81,35 @@ std::string defaults_text() {
       "size; 0 = open 5-face surface)\n"
       "  cylinder      --radius %g --height %g --segments %d\n"
       "  funnel        --top-diameter %g --bottom-diameter %g --height %g --segments %d --rings %d "
-      "(open surface)\n"
-      "  punch-square  --length %g --width %g --thickness %g --tip-length %g\n"
-      "  punch-cone    --length %g --width %g --thickness %g --tip-length %g --segments %d\n"
-      "  punch-bionic  --length %g --width %g --thickness %g --tip-thickness %g --stations %d\n"
-      "Punches: root at z = 0, tip at z = -length. --wheel-radius R mounts the punch at the "
-      "bottom of a wheel (axle = y axis) with its axis at --inclination-deg (default %g) to the "
-      "wheel's tangent.",
+      "(open surface)\n",
       plate.length, plate.width, plate.thickness, plate.divisions_length, plate.divisions_width,
       box.length, box.width, box.height, box.wall_thickness, cyl.radius, cyl.height, cyl.segments,
-      funnel.top_diameter, funnel.bottom_diameter, funnel.height, funnel.segments, funnel.rings,
-      square.size.length, square.size.width, square.size.thickness, square.tip_length,
-      cone.size.length, cone.size.width, cone.size.thickness, cone.tip_length, cone.segments,
-      bionic.size.length, bionic.size.width, bionic.size.thickness, bionic.tip_thickness,
-      bionic.stations, kPunchInclination / kDegree);
-  return buffer;
+      funnel.top_diameter, funnel.bottom_diameter, funnel.height, funnel.segments, funnel.rings);
+  std::string text = buffer;
+  for (PunchKind k : {PunchKind::square, PunchKind::cone, PunchKind::bionic}) {
+    PunchSpec spec;
+    spec.kind = k;
+    std::string line = std::string("  punch-") + punch_kind_name(k);
+    line.resize(15, ' ');  // the column of the other kinds' parameters
+    for (const auto& [key, value] : punch_parameters(spec)) {
+      char v[32];
+      if (const double* x = std::get_if<double>(&value))
+        std::snprintf(v, sizeof v, "%g", *x);
+      else
+        std::snprintf(v, sizeof v, "%s", std::get<std::string>(value).c_str());
+      line += " --" + dashed(key) + " " + v;
+    }
+    text += line + "\n";
+  }
+  char tail[512];
+  std::snprintf(tail, sizeof tail,
+                "Punches: root at z = 0, tip at z = -length. --wheel-radius R mounts the punch at "
+                "the bottom of a wheel (axle = y axis) with its axis at --inclination-deg (default "
+                "%g) to the wheel's tangent. --immersion D1,D2,... prints the volume, wetted, "
+                "waterline and frontal (shadow along x) areas of the part within D of the lowest "
+                "point.",
+                kPunchInclination / kDegree);
+  return text + tail;
 }
 
 bool given(const ShapeOptions& o, const std::string& name) {
@@ -97,12 +120,6 @@ bool given(const ShapeOptions& o, const std::string& name) {
 template <class T>
 void take(const ShapeOptions& o, const std::string& name, T value, T& target) {
   if (given(o, name)) target = value;
-}
-
-void take_dimensions(const ShapeOptions& o, PunchDimensions& d) {
-  take(o, "length", o.length, d.length);
-  take(o, "width", o.width, d.width);
-  take(o, "thickness", o.thickness, d.thickness);
 }
 
 struct Generated {
@@ -149,26 +166,24 @@ Generated generate(const ShapeOptions& o) {
     g.mesh = make_funnel(p);
     g.open_surface = true;
     g.description = "open surface: both ends open, normals towards the axis";
-  } else if (o.kind == "punch-square") {
-    SquarePunchParams p;
-    take_dimensions(o, p.size);
-    p.tip_length = std::min(p.tip_length, p.size.length);  // a short punch: all tip
-    take(o, "tip-length", o.tip_length, p.tip_length);
-    g.mesh = make_square_punch(p);
-  } else if (o.kind == "punch-cone") {
-    ConePunchParams p;
-    take_dimensions(o, p.size);
-    p.tip_length = p.size.length;  // a cone over the whole (possibly changed) length
-    take(o, "tip-length", o.tip_length, p.tip_length);
-    take(o, "segments", o.segments, p.segments);
-    g.mesh = make_cone_punch(p);
   } else {
-    BionicPunchParams p;
-    take_dimensions(o, p.size);
-    p.tip_thickness = p.size.thickness;
-    take(o, "tip-thickness", o.tip_thickness, p.tip_thickness);
-    take(o, "stations", o.stations, p.stations);
-    g.mesh = make_bionic_punch(p);
+    // A punch: every option given goes through the one key table of geometry/punch_spec.
+    PunchSpec spec;
+    spec.kind = *punch_kind_from_name(o.kind);
+    const std::map<std::string, PunchValue> values{{"length", o.length},
+                                                   {"width", o.width},
+                                                   {"thickness", o.thickness},
+                                                   {"tip-length", o.tip_length},
+                                                   {"tip-width", o.tip_width},
+                                                   {"tip-thickness", o.tip_thickness},
+                                                   {"segments", static_cast<double>(o.segments)},
+                                                   {"stations", static_cast<double>(o.stations)},
+                                                   {"mapping", o.mapping}};
+    for (const std::string& key : punch_keys(spec.kind)) {
+      const std::string option = dashed(key);
+      if (given(o, option)) set_punch_parameter(spec, key, values.at(option));
+    }
+    g.mesh = make_punch(spec);
   }
   if (given(o, "wheel-radius")) {
     const double inclination =
@@ -198,6 +213,9 @@ int run_shape(const ShapeOptions& o) {
     throw std::invalid_argument("--divisions takes one number (both axes) or two (length, width)");
   if (!std::isfinite(o.scale) || !(o.scale > 0.0))
     throw std::invalid_argument("--scale must be finite and > 0 (1000 writes millimetres)");
+  for (const double depth : o.immersion)
+    if (!std::isfinite(depth) || !(depth > 0.0))
+      throw std::invalid_argument("--immersion depths must be finite and > 0 (m)");
   std::error_code ec;
   if (std::filesystem::exists(o.out, ec) && !o.overwrite)
     throw std::invalid_argument(o.out + " already exists; pass --overwrite to replace it");
@@ -229,6 +247,17 @@ int run_shape(const ShapeOptions& o) {
     std::printf("  volume: none (open surface); area %.6g m^2\n", surface_area(g.mesh));
   else
     std::printf("  volume: %.6g m^3; area %.6g m^2\n", check.volume, surface_area(g.mesh));
+  if (given(o, "immersion")) {
+    std::printf(
+        "  immersed part, within DEPTH of the lowest point (frontal: its shadow along x):\n"
+        "  %10s %14s %14s %14s %14s\n",
+        "depth_m", "volume_m3", "wetted_m2", "waterline_m2", "frontal_m2");
+    for (const double depth : o.immersion) {
+      const Immersion m = immersion_from_tip(g.mesh, depth);
+      std::printf("  %10.6g %14.6g %14.6g %14.6g %14.6g\n", depth, m.volume, m.wetted_area,
+                  m.waterline_area, m.frontal_area);
+    }
+  }
   std::printf("  wrote %s (%s STL%s)\n", o.out.c_str(), o.ascii ? "ASCII" : "binary",
               o.scale == 1.0 ? ", metres" : (", coordinates x " + std::to_string(o.scale)).c_str());
   return 0;
@@ -266,7 +295,16 @@ void register_shape_command(CLI::App& app) {
   number("bottom-diameter", o->bottom_diameter, "Funnel outlet diameter (m)");
   number("wall-thickness", o->wall_thickness, "Box wall thickness (m); 0 = open surface");
   number("tip-length", o->tip_length, "Square/cone punch: length of the tapered tip (m)");
+  number("tip-width", o->tip_width, "Punch: width at the tip along x (m); 0 = pointed");
   number("tip-thickness", o->tip_thickness, "Bionic punch: thickness at the tip (m)");
+  o->given["mapping"] = cmd->add_option("--mapping", o->mapping,
+                                        "Bionic punch: how Eq. 8 is laid onto the punch: equal "
+                                        "(one scale, chord along the axis) or stretched");
+  o->given["immersion"] =
+      cmd->add_option("--immersion", o->immersion,
+                      "Punch: depths from the lowest point (m) at which to print the immersed "
+                      "part's volume and areas")
+          ->delimiter(',');
   number("inclination-deg", o->inclination_deg,
          "Punch axis to wheel tangent (degrees), with --wheel-radius");
   number("wheel-radius", o->wheel_radius, "Mount the punch at the bottom of a wheel of radius (m)");

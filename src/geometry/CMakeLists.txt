@@ -4,6 +4,8 @@ add_library(clod_geometry STATIC
   triangle_mesh.cpp
   stl.cpp
   shapes.cpp
+  immersion.cpp
+  punch_spec.cpp
 )
 target_include_directories(clod_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(clod_geometry PUBLIC cxx_std_20)

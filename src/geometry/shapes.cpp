@@ -274,38 +274,62 @@ TriangleMesh make_funnel(const FunnelParams& p) {
   return mesh;
 }
 
+namespace {
+
+// The tip ring of a tapered punch: the root section scaled by r about the axis at z = −length;
+// r = 0 collapses it to the apex (welded away by the loft).
+std::vector<Vec3> scaled_ring(const std::vector<Vec3>& root, double r, double z) {
+  std::vector<Vec3> ring;
+  ring.reserve(root.size());
+  for (const Vec3& v : root) ring.push_back({r * v.x, r * v.y, z});
+  return ring;
+}
+
+void require_dimensions(const char* kind, const PunchDimensions& d) {
+  const std::string k = kind;
+  require_positive((k + ".length").c_str(), d.length);
+  require_positive((k + ".width").c_str(), d.width);
+  require_positive((k + ".thickness").c_str(), d.thickness);
+}
+
+// Loft of a punch whose root section is `root` (at z = 0): straight down to the start of the
+// tip, then tapered to the section scaled by tip_width / width at z = −length.
+TriangleMesh tapered_punch(const std::vector<Vec3>& root, const PunchDimensions& d,
+                           double tip_length, double tip_width, Cap root_cap) {
+  const double r = tip_width / d.width;
+  std::vector<std::vector<Vec3>> rings{root};
+  if (tip_length < d.length) rings.push_back(scaled_ring(root, 1.0, -(d.length - tip_length)));
+  if (tip_length > 0.0) rings.push_back(scaled_ring(root, r, -d.length));
+  // A flat end (no tip, or a truncated one) needs its cap; a pointed tip collapses to the apex.
+  const bool flat_end = tip_length == 0.0 || r > 0.0;
+  return loft(rings, root_cap, flat_end ? root_cap : Cap::none);
+}
+
+}  // namespace
+
 TriangleMesh make_square_punch(const SquarePunchParams& p) {
   const PunchDimensions& d = p.size;
-  require_positive("square_punch.length", d.length);
-  require_positive("square_punch.width", d.width);
-  require_positive("square_punch.thickness", d.thickness);
-  if (!(p.tip_length > 0.0) || !(p.tip_length <= d.length))
-    bad("square_punch.tip_length", p.tip_length, "must be in (0, length]");
+  require_dimensions("square_punch", d);
+  if (!(p.tip_length >= 0.0) || !(p.tip_length <= d.length))
+    bad("square_punch.tip_length", p.tip_length, "must be in [0, length] (m)");
+  if (!(p.tip_width >= 0.0) || !(p.tip_width <= d.width))
+    bad("square_punch.tip_width", p.tip_width, "must be in [0, width] (m)");
   const double a = 0.5 * d.width, b = 0.5 * d.thickness;
-  auto rectangle = [&](double z) {
-    return std::vector<Vec3>{{-a, -b, z}, {a, -b, z}, {a, b, z}, {-a, b, z}};
-  };
-  std::vector<std::vector<Vec3>> rings{rectangle(0.0)};
-  if (p.tip_length < d.length) rings.push_back(rectangle(-(d.length - p.tip_length)));
-  rings.push_back(std::vector<Vec3>(4, Vec3{0.0, 0.0, -d.length}));
-  return loft(rings, Cap::fan, Cap::none);
+  const std::vector<Vec3> rectangle{{-a, -b, 0.0}, {a, -b, 0.0}, {a, b, 0.0}, {-a, b, 0.0}};
+  return tapered_punch(rectangle, d, p.tip_length, p.tip_width, Cap::fan);
 }
 
 TriangleMesh make_cone_punch(const ConePunchParams& p) {
   const PunchDimensions& d = p.size;
-  require_positive("cone_punch.length", d.length);
-  require_positive("cone_punch.width", d.width);
-  require_positive("cone_punch.thickness", d.thickness);
+  require_dimensions("cone_punch", d);
   require_segments("cone_punch.segments", p.segments);
-  if (!(p.tip_length > 0.0) || !(p.tip_length <= d.length))
-    bad("cone_punch.tip_length", p.tip_length, "must be in (0, length]");
-  const double a = 0.5 * d.width, b = 0.5 * d.thickness;
-  std::vector<std::vector<Vec3>> rings{ellipse_ring(p.segments, a, b, 0.0)};
-  if (p.tip_length < d.length)
-    rings.push_back(ellipse_ring(p.segments, a, b, -(d.length - p.tip_length)));
-  rings.push_back(
-      std::vector<Vec3>(static_cast<std::size_t>(p.segments), Vec3{0.0, 0.0, -d.length}));
-  return loft(rings, Cap::centre, Cap::none);
+  const double tip_length = p.tip_length.value_or(d.length);
+  if (!(tip_length > 0.0) || !(tip_length <= d.length))
+    bad("cone_punch.tip_length", tip_length, "must be in (0, length] (m)");
+  if (!(p.tip_width >= 0.0) || !(p.tip_width <= d.width))
+    bad("cone_punch.tip_width", p.tip_width, "must be in [0, width] (m)");
+  return tapered_punch(ellipse_ring(p.segments, 0.5 * d.width, 0.5 * d.thickness, 0.0), d,
+                       tip_length, p.tip_width, Cap::centre);
 }
 
 double BionicCurve::minimum_x() const {
@@ -324,36 +348,99 @@ double BionicCurve::minimum_x() const {
       "cannot be mapped onto the punch (the study's Eq. 8 has one at x = 182.3)");
 }
 
+namespace {
+
+// The curve in its chord frame (equal mapping): the chord from (0, f(0)) to (x_min, f(x_min)),
+// its unit vector (cx, cy) and length, and for a depth s the curve's distance from the chord.
+struct ChordFrame {
+  double x_min, cx, cy, length;
+};
+
+ChordFrame chord_frame(const BionicCurve& f) {
+  const double x_min = f.minimum_x();
+  const double dx = x_min, dy = f(x_min) - f(0.0);
+  const double c = std::hypot(dx, dy);
+  return {x_min, dx / c, dy / c, c};
+}
+
+// Distance (curve units) of the curve from its chord where the distance along the chord is
+// `along`, towards the side the curve lies on (below the chord for a convex f). The position
+// along the chord, (x, f(x) − f(0)) · (cx, cy), rises with x while cx + cy f′(x) > 0, which
+// make_bionic_punch checks; it is inverted by bisection (60 halvings: to round-off).
+double chord_offset(const BionicCurve& f, const ChordFrame& c, double along) {
+  const auto at = [&](double x) { return x * c.cx + (f(x) - f(0.0)) * c.cy; };
+  double lo = 0.0, hi = c.x_min;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (at(mid) < along ? lo : hi) = mid;
+  }
+  const double x = 0.5 * (lo + hi);
+  return x * c.cy - (f(x) - f(0.0)) * c.cx;  // · (cy, −cx): the side below the chord
+}
+
+}  // namespace
+
+double bionic_contour_x(const BionicPunchParams& p, double s) {
+  const double w = p.size.width, l = p.size.length;
+  if (p.mapping == BionicMapping::equal) {
+    const ChordFrame c = chord_frame(p.curve);
+    if (s <= 0.0 || s >= l) return -0.5 * w;  // the chord's ends lie on the curve
+    return -0.5 * w + chord_offset(p.curve, c, c.length * (s / l)) * (l / c.length);
+  }
+  return 0.5 * w - bionic_punch_width(p, s);
+}
+
+double bionic_back_x(const BionicPunchParams& p, double s) {
+  const double w = p.size.width;
+  if (p.mapping == BionicMapping::stretched) return 0.5 * w;
+  // Straight from the root's +x edge to the tip, so that the punch narrows downwards.
+  return lerp(0.5 * w, -0.5 * w + p.tip_width, s / p.size.length);
+}
+
 double bionic_punch_width(const BionicPunchParams& p, double s) {
+  if (p.mapping == BionicMapping::equal) return bionic_back_x(p, s) - bionic_contour_x(p, s);
   const double x_min = p.curve.minimum_x();
   const double f0 = p.curve(0.0), f_min = p.curve(x_min);
   const double u = x_min * (s / p.size.length);
-  // At s = length, u == x_min exactly, so the tip width is exactly 0.
-  return p.size.width * (p.curve(u) - f_min) / (f0 - f_min);
+  // At s = length, u == x_min exactly, so the tip width is exactly tip_width.
+  return lerp(p.tip_width, p.size.width, (p.curve(u) - f_min) / (f0 - f_min));
 }
 
 TriangleMesh make_bionic_punch(const BionicPunchParams& p) {
   const PunchDimensions& d = p.size;
-  require_positive("bionic_punch.length", d.length);
-  require_positive("bionic_punch.width", d.width);
-  require_positive("bionic_punch.thickness", d.thickness);
-  if (!(p.tip_thickness >= 0.0) || !(p.tip_thickness <= d.thickness))
-    bad("bionic_punch.tip_thickness", p.tip_thickness, "must be in [0, thickness]");
+  require_dimensions("bionic_punch", d);
+  const double tip_thickness = p.tip_thickness.value_or(d.thickness);
+  if (!(tip_thickness >= 0.0) || !(tip_thickness <= d.thickness))
+    bad("bionic_punch.tip_thickness", tip_thickness, "must be in [0, thickness] (m)");
+  if (!(p.tip_width >= 0.0) || !(p.tip_width <= d.width))
+    bad("bionic_punch.tip_width", p.tip_width, "must be in [0, width] (m)");
   if (p.stations < 2) bad("bionic_punch.stations", p.stations, "must be >= 2");
   const double x_min = p.curve.minimum_x();
   if (!(p.curve(0.0) > p.curve(x_min)))
     throw std::invalid_argument("bionic_punch.curve: f(0) must exceed f(x_min)");
+  if (p.mapping == BionicMapping::equal) {
+    // The chord frame's depth must rise monotonically along the curve (else the contour
+    // would fold back on itself); true for any curve whose slope stays within 90° of it.
+    const ChordFrame c = chord_frame(p.curve);
+    for (int i = 0; i <= 1000; ++i) {
+      const double x = x_min * i / 1000.0;
+      if (!(c.cx + c.cy * p.curve.slope(x) > 0.0))
+        throw std::invalid_argument(
+            "bionic_punch.curve: turns back against its chord, so it cannot be laid along the "
+            "punch axis (mapping: equal); use mapping: stretched");
+    }
+  }
   const double back = 0.5 * d.width;
   std::vector<std::vector<Vec3>> rings;
   for (int i = 0; i <= p.stations; ++i) {
     const double f = static_cast<double>(i) / p.stations;  // 0 at the root, 1 at the tip
     const double s = d.length * f;
     const double z = 0.0 - s;  // +0 at the root, not −0
-    // Clamp: round-off must not push the contour past the back face near the tip.
-    const double w = std::max(0.0, bionic_punch_width(p, s));
-    const double x = i == 0 ? -back : back - w;  // the root spans the width exactly
-    const double y = 0.5 * lerp(d.thickness, p.tip_thickness, f);
-    rings.push_back({{x, -y, z}, {back, -y, z}, {back, y, z}, {x, y, z}});
+    // The root spans the width exactly; round-off must not let the faces cross near the tip.
+    const double xb = i == 0 ? back : bionic_back_x(p, s);
+    const double xc = i == 0 ? -back : std::min(xb, bionic_contour_x(p, s));
+    const double y = 0.5 * lerp(d.thickness, tip_thickness, f);
+    rings.push_back({{xc, -y, z}, {xb, -y, z}, {xb, y, z}, {xc, y, z}});
   }
   return loft(rings, Cap::fan, Cap::fan);
 }

@@ -5,6 +5,8 @@
 // Every closed shape passes check_closed_and_oriented; the funnel (and the bin with zero
 // wall thickness) is an open surface that passes check_oriented_surface. Invalid parameters
 // throw std::invalid_argument naming the parameter.
+#include <optional>
+
 #include "geometry/triangle_mesh.hpp"
 #include "math/quat.hpp"
 #include "math/vec3.hpp"
@@ -90,23 +92,36 @@ struct PunchDimensions {
 
 struct SquarePunchParams {
   PunchDimensions size;
-  double tip_length = 0.030;  ///< length of the pyramidal tip (m), in (0, length]
+  /// Length of the tapered tip (m), in [0, length]. The study's square device has "similar
+  /// upper and lower widths" (§3.2), so the default tip is short: a 6 mm pyramid; 0 gives a
+  /// flat end. The study gives no tip geometry; 6 mm is this code's assumption.
+  double tip_length = 0.006;
+  /// Width of the tip's flat end face along x (m), in [0, width]; its thickness is in
+  /// proportion (thickness × tip_width / width). 0 (default): the tip is a point.
+  double tip_width = 0.0;
 };
 /// Rectangular (width × thickness) prism from the root down to z = −(length − tip_length),
-/// then a four-sided pyramid to the apex (0, 0, −length). 14 triangles (12 when
-/// tip_length = length); volume W T (L − l_tip) + W T l_tip / 3.
+/// then a four-sided pyramid (frustum when tip_width > 0) to z = −length. Volume
+/// W T (L − l) + W T l (1 + r + r²) / 3 with r = tip_width / W.
 TriangleMesh make_square_punch(const SquarePunchParams& p = {});
 
 struct ConePunchParams {
   PunchDimensions size;
-  double tip_length = 0.074;  ///< length of the conical part (m), in (0, length]; the rest is an
-                              ///< elliptic cylinder; default: a cone over the whole length
-  int segments = 64;          ///< around the axis, a multiple of 4 (≥ 8)
+  /// Length of the tapered part at the tip end (m), in (0, length]; the rest, from the root,
+  /// is an elliptic cylinder. Unset (default): tapered over the whole length, whatever it is.
+  std::optional<double> tip_length;
+  /// Width of the tip along x (m), in [0, width]; the tip's thickness is in proportion
+  /// (similar ellipses). The study's cone has "a larger upper width and smaller lower width"
+  /// and less contact surface than the bionic (§3.2): the default is a frustum whose tip is a
+  /// third of the root (12 mm × 9.9 mm), an assumption; 0 gives a pointed cone.
+  double tip_width = 0.012;
+  int segments = 64;  ///< around the axis, a multiple of 4 (≥ 8)
 };
-/// Elliptic cone: root ellipse with semi-axes width/2 (x) and thickness/2 (y) at z = 0,
-/// apex (0, 0, −length); with tip_length < length an elliptic cylinder down to
-/// z = −(length − tip_length) first. Vertices on the true surface; volume
-/// (n/2) a b sin(2π/n) (L − l_tip + l_tip / 3).
+/// Elliptic frustum (a cone when tip_width = 0): root ellipse with semi-axes width/2 (x) and
+/// thickness/2 (y) at z = 0, tip ellipse scaled by r = tip_width / width at z = −length; with
+/// tip_length < length an elliptic cylinder down to z = −(length − tip_length) first.
+/// Vertices on the true surface; volume A (L − l) + A l (1 + r + r²) / 3 with
+/// A = (n/2) a b sin(2π/n).
 TriangleMesh make_cone_punch(const ConePunchParams& p = {});
 
 /// Eq. 8 of the study, the fitted outer contour of the mole cricket's claw toe 1:
@@ -114,36 +129,59 @@ TriangleMesh make_cone_punch(const ConePunchParams& p = {});
 struct BionicCurve {
   double p1 = 7.144e-7, p2 = 2.328e-4, p3 = -0.1561, p4 = 34.51;
   double operator()(double x) const { return ((p1 * x + p2) * x + p3) * x + p4; }
+  double slope(double x) const { return (3.0 * p1 * x + 2.0 * p2) * x + p3; }
   /// The x > 0 where f′(x) = 3p1x² + 2p2x + p3 = 0 (the minimum, ≈ 182.3 for the study's
   /// coefficients: f falls from 34.51 to 18.12 over [0, x_min]). Throws std::invalid_argument
   /// if f has no minimum at x > 0.
   double minimum_x() const;
 };
 
+/// How Eq. 8, whose units the study does not give, is laid onto the 74 × 36.3 mm punch
+/// (docs/shapes.md compares the two with pictures).
+enum class BionicMapping {
+  /// Shape-preserving: one scale on both axes, the curve's chord (root to minimum) along the
+  /// punch axis and 74 mm long. The traced contour is then the soil-contact face, hollowed by
+  /// at most 1.44 mm; a straight back face runs from the root's +x edge to the tip.
+  equal,
+  /// Each axis scaled on its own: the curve's length onto the punch length, its drop
+  /// f(0) − f(x_min) onto the width (5.45 times the length's scale); the contour runs
+  /// diagonally from the root's −x edge to the tip on the flat back face x = +W/2.
+  stretched,
+};
+
 struct BionicPunchParams {
   PunchDimensions size;
   BionicCurve curve;
+  BionicMapping mapping = BionicMapping::equal;
+  /// Width of the punch at the tip (m), in [0, width]; 0 (default): a claw's edge.
+  double tip_width = 0.0;
   /// Thickness at the tip (m), in [0, thickness]; the thickness varies linearly from the root.
-  /// Default: constant thickness, so the tip is a straight edge across the thickness (a claw's
-  /// or chisel's edge); 0 tapers the punch to a point.
-  double tip_thickness = 0.030;
+  /// Unset (default): the root thickness, so the tip is a straight edge across the thickness
+  /// (a claw's or chisel's edge); 0 tapers the punch to a point.
+  std::optional<double> tip_thickness;
   int stations = 64;  ///< cross-sections along the length (≥ 2)
 };
-/// The bionic punch: a straight back face at x = +width/2 and the soil-contact face (the
-/// curved contour of Eq. 8) facing −x, the side the soil presses on as the tip sweeps back
-/// through the soil (see docs/shapes.md). Mapping of Eq. 8 (units of x and f not given by the
-/// study): for depth s = −z ∈ [0, L] the curve parameter is u = x_min s / L, so x ∈ [0, x_min]
-/// (≈ [0, 182.3]: root to the curve's minimum) spans the length, and the width is
-///   w(s) = W (f(u) − f(x_min)) / (f(0) − f(x_min)),
-/// i.e. f is scaled so its drop 34.51 → 18.12 spans the full width: w(0) = W at the root and
-/// w(L) = 0 at the tip, where the contour meets the back face tangentially (f′(x_min) = 0).
-/// Cross-section at s: rectangle x ∈ [W/2 − w(s), W/2], |y| ≤ t(s)/2, t linear from thickness
-/// to tip_thickness. Between stations the faces are planar quads (the contour face is ruled
-/// along y). 8 × stations triangles or fewer.
+/// The bionic punch: its soil-contact face, the contour of Eq. 8, faces −x, the side the soil
+/// presses on as the tip sweeps back through the soil (see docs/shapes.md). At depth
+/// s = −z ∈ [0, L] the cross-section is the rectangle x ∈ [bionic_contour_x(s),
+/// bionic_back_x(s)], |y| ≤ t(s)/2, t linear from thickness to tip_thickness. Between
+/// stations the faces are planar quads (the contour face is ruled along y). The mapping:
+///  - equal: the curve point at distance c along its chord (root → minimum, length C) and
+///    distance h from it (towards the side the curve bends to) lies at s = c L / C,
+///    x = −W/2 + h L / C; the back face runs straight from x = +W/2 at the root to
+///    −W/2 + tip_width at the tip.
+///  - stretched: with u = x_min s / L, the width is
+///    w(s) = tip_width + (W − tip_width) (f(u) − f(x_min)) / (f(0) − f(x_min)) and the
+///    contour x = W/2 − w(s); the back face is x = W/2, met tangentially (f′(x_min) = 0).
+/// 8 × stations triangles or fewer.
 TriangleMesh make_bionic_punch(const BionicPunchParams& p = {});
 
 /// Width of the bionic punch (m) at depth s ∈ [0, length] below the root.
 double bionic_punch_width(const BionicPunchParams& p, double s);
+/// x of the soil-contact face (the mapped Eq. 8) at depth s ∈ [0, length] (m).
+double bionic_contour_x(const BionicPunchParams& p, double s);
+/// x of the straight back face at depth s ∈ [0, length] (m).
+double bionic_back_x(const BionicPunchParams& p, double s);
 
 // ---- the seeder's movable jaw --------------------------------------------------------------
 

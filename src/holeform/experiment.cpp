@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/scene_error.hpp"
 #include "io/yaml_reader.hpp"
@@ -56,11 +57,98 @@ void read_seeder(const YamlReader& r, SeederParams& s) {
   if (r.has("jaw")) read_jaw(r.child("jaw"), s.jaw);
 }
 
+// A punch parameter's value as the YAML gives it: a number, or else a word.
+PunchValue punch_value(const YamlReader& entry, const char* key) {
+  const YamlReader v = entry.child(key);
+  double number = 0.0;
+  if (v.is_scalar() && !YAML::convert<double>::decode(v.node(), number)) return v.node().Scalar();
+  return v.as_number();
+}
+
+// One `devices:` entry: a kind's name (square), a map with a kind and its parameters, or a map
+// with an STL file. Relative STL paths are relative to the experiment file.
+HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
+                           const std::filesystem::path& dir) {
+  if (d.is_scalar()) {
+    const std::string name = d.node().Scalar();
+    const std::optional<PunchKind> kind = punch_kind_from_name(name);
+    if (!kind || name.rfind("punch-", 0) == 0) {
+      d.fail("unknown device '" + name + "'; use square, cone or bionic, or a map such as {name: " +
+             name + ", kind: bionic, mapping: stretched} or {name: " + name + ", stl: FILE.stl}");
+    }
+    HoleformDevice device = generated_device(name, *kind, seeder);
+    make_device_mesh(device);
+    return device;
+  }
+  // Every key any entry may have first (this also refuses repeated keys and suggests the
+  // closest), then those of this entry's kind.
+  d.allow_only({"name", "kind", "stl", "scale", "study", "length", "width", "thickness",
+                "tip_length", "tip_width", "tip_thickness", "segments", "stations", "mapping"});
+  const std::string name = d.text("name");
+  if (!valid_device_name(name)) {
+    d.fail("name", "'" + name +
+                       "' is not usable as a folder name: use letters, digits, '-', '_' and '.', "
+                       "and not bed or figures");
+  }
+  std::string study;
+  if (d.has("study")) {
+    study = d.text("study");
+    if (!punch_kind_from_name(study) || study.rfind("punch-", 0) == 0)
+      d.fail("study", "unknown device '" + study + "'; use square, cone or bionic");
+  }
+  HoleformDevice device;
+  if (d.has("stl")) {
+    for (const auto& entry : d.node()) {
+      const std::string key = entry.first.as<std::string>();
+      if (key != "name" && key != "stl" && key != "scale" && key != "study") {
+        d.fail(key.c_str(),
+               "an STL device takes only name, stl, scale and study; its shape is the file's");
+      }
+    }
+    device.name = name;
+    const std::filesystem::path stl = d.text("stl");
+    device.stl = (stl.is_absolute() ? stl : dir / stl).lexically_normal().string();
+    device.stl_scale = d.positive("scale", 1.0);
+  } else {
+    const std::string kind_name = d.text("kind", name);
+    const std::optional<PunchKind> kind = punch_kind_from_name(kind_name);
+    if (!kind || kind_name.rfind("punch-", 0) == 0) {
+      d.fail(d.has("kind") ? "kind" : "name",
+             "'" + kind_name +
+                 "' is not a device kind; give kind: square, cone or bionic, or "
+                 "stl: FILE.stl");
+    }
+    device = generated_device(name, *kind, seeder);
+    for (const auto& entry : d.node()) {
+      const std::string key = entry.first.as<std::string>();
+      if (key == "name" || key == "kind" || key == "study") continue;
+      try {
+        set_punch_parameter(*device.punch, key, punch_value(d, key.c_str()));
+      } catch (const std::invalid_argument& e) {
+        d.fail(key.c_str(), std::string(e.what()).substr(key.size() + 2));
+      }
+    }
+  }
+  if (!study.empty() || !device.punch) device.study = study;
+  try {
+    make_device_mesh(device);
+  } catch (const std::exception& e) {
+    if (device.punch) d.fail(e.what());
+    d.fail("stl", e.what());
+  }
+  return device;
+}
+
 }  // namespace
 
-std::string punch_shape_of(const std::string& device, const std::string& where) {
-  if (device == "square" || device == "cone" || device == "bionic") return "punch-" + device;
-  throw SceneError(where + ": unknown device '" + device + "'; use square, cone or bionic");
+const HoleformDevice& find_device(const HoleformExperiment& x, const std::string& name,
+                                  const std::string& where) {
+  std::string names;
+  for (const HoleformDevice& d : x.devices) {
+    if (d.name == name) return d;
+    names += " " + d.name;
+  }
+  throw SceneError(where + ": unknown device '" + name + "'; " + x.file + " has:" + names);
 }
 
 HoleformExperiment load_holeform_experiment(const std::string& path,
@@ -87,17 +175,32 @@ HoleformExperiment load_holeform_experiment(const std::string& path,
   if (!std::filesystem::exists(x.bed_scene)) {
     top.fail("bed", "no scene file " + x.bed_scene + " (relative to the experiment file)");
   }
+  if (top.has("seeder")) read_seeder(top.child("seeder"), x.seeder);
+  // After the seeder: generated devices take its punch envelope unless they give their own.
   if (top.has("devices")) {
     const YamlReader d = top.child("devices");
     d.expect_sequence();
-    x.devices.clear();
+    if (d.size() == 0) d.fail("list at least one device");
     for (std::size_t k = 0; k < d.size(); ++k) {
-      const std::string name = d.node()[k].as<std::string>();
-      punch_shape_of(name, path + ":" + std::to_string(d.line()) + ": devices");
-      x.devices.push_back(name);
+      const YamlReader entry = d.at(k);
+      HoleformDevice device = read_device(entry, x.seeder, dir);
+      for (const HoleformDevice& other : x.devices)
+        if (other.name == device.name) entry.fail("device name '" + device.name + "' given twice");
+      const double length = bounding_box(device.mesh).size().z;
+      if (x.seeder.insertion_depth >= length) {
+        entry.fail("the punch is " + std::to_string(1e3 * length) +
+                   " mm long, not longer than seeder.insertion_depth (the root must stay out of "
+                   "the soil)");
+      }
+      x.devices.push_back(std::move(device));
+    }
+  } else {
+    for (PunchKind k : {PunchKind::square, PunchKind::cone, PunchKind::bionic}) {
+      HoleformDevice device = generated_device(punch_kind_name(k), k, x.seeder);
+      make_device_mesh(device);
+      x.devices.push_back(std::move(device));
     }
   }
-  if (top.has("seeder")) read_seeder(top.child("seeder"), x.seeder);
   if (top.has("analysis")) {
     const YamlReader a = top.child("analysis");
     a.allow_only({"displacement_threshold", "jaw_open_angle_deg"});

@@ -1,9 +1,11 @@
 #pragma once
 // A hole-forming experiment file (scenes/holeform/*.yaml, docs/holeform.md): the bed scene,
 // the devices to compare, the seeder and its jaw, what to write and how to measure.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "holeform/devices.hpp"
 #include "holeform/seeder.hpp"
 
 namespace clod {
@@ -23,7 +25,8 @@ struct HoleformOutput {
 struct HoleformExperiment {
   std::string file;       ///< the experiment file
   std::string bed_scene;  ///< resolved path of the scene that builds the bed
-  std::vector<std::string> devices = {"square", "cone", "bionic"};
+  /// Default: the study's square, cone and bionic, each in its default reading.
+  std::vector<HoleformDevice> devices;
   SeederParams seeder;
   HoleformAnalysis analysis;
   HoleformOutput output;
@@ -34,7 +37,8 @@ struct HoleformExperiment {
 HoleformExperiment load_holeform_experiment(const std::string& path,
                                             const std::vector<std::string>& overrides = {});
 
-/// "square" -> "punch-square", ...; throws SceneError for an unknown device.
-std::string punch_shape_of(const std::string& device, const std::string& where);
+/// The device called `name`; throws SceneError (prefixed by `where`) listing the experiment's.
+const HoleformDevice& find_device(const HoleformExperiment& x, const std::string& name,
+                                  const std::string& where);
 
 }  // namespace clod

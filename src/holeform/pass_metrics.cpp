@@ -9,8 +9,10 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "analysis/hole_metrics.hpp"
+#include "geometry/immersion.hpp"
 
 namespace clod {
 
@@ -131,12 +133,42 @@ StudyValues study_values(const std::string& device) {
   return {};
 }
 
-nlohmann::json measure_pass(const std::string& run_dir, const std::string& device,
+nlohmann::json device_json(const HoleformDevice& device, double insertion_depth) {
+  nlohmann::json j;
+  if (device.punch) {
+    j["kind"] = punch_kind_name(device.punch->kind);
+    for (const auto& [key, value] : punch_parameters(*device.punch)) {
+      if (const double* v = std::get_if<double>(&value))
+        j["parameters"][key] = *v;
+      else
+        j["parameters"][key] = std::get<std::string>(value);
+    }
+  } else {
+    j["kind"] = "stl";
+    j["stl"] = device.stl;
+    j["scale"] = device.stl_scale;
+  }
+  const Vec3 size = bounding_box(device.mesh).size();
+  j["envelope"] = {{"length", size.z}, {"width", size.x}, {"thickness", size.y}};
+  j["volume"] = signed_volume(device.mesh);
+  // The punch in its own frame pushed to the insertion depth: what the soil meets at the bottom.
+  const Immersion im = immersion_from_tip(device.mesh, insertion_depth);
+  j["immersed"] = {{"depth", insertion_depth},
+                   {"volume", im.volume},
+                   {"wetted_area", im.wetted_area},
+                   {"waterline_area", im.waterline_area},
+                   {"frontal_area", im.frontal_area}};
+  return j;
+}
+
+nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
                             const HoleformExperiment& x, const SeederLayout& layout) {
   const std::filesystem::path dir(run_dir);
   const double offset = layout.start_time;
   nlohmann::json m;
-  m["device"] = device;
+  m["device"] = device.name;
+  m["shape"] = device_json(device, x.seeder.insertion_depth);
+  m["study_device"] = device.study;
   m["clock"] = "study: t = pass time + " + std::to_string(offset) + " s";
 
   // Mechanism: jaw angle over time, opening and closing from the joint itself.
@@ -160,7 +192,9 @@ nlohmann::json measure_pass(const std::string& run_dir, const std::string& devic
               {"closes", c.down ? nlohmann::json(*c.down) : nlohmann::json(nullptr)}};
   m["events"] = {{"tip_enters_soil", layout.enter_time},
                  {"tip_lowest", x.seeder.bottom_time},
-                 {"tip_leaves_soil", layout.exit_time}};
+                 {"tip_leaves_soil", layout.exit_time},
+                 {"punch_enters_soil", layout.contact_enter_time},
+                 {"punch_leaves_soil", layout.contact_exit_time}};
 
   // Forces.
   std::map<double, Vec3> sum;
@@ -221,7 +255,7 @@ nlohmann::json measure_pass(const std::string& run_dir, const std::string& devic
                     {"depth", s.hole_depth},
                     {"x", {s.hole_min_x, s.hole_max_x}}}},
                   {"ridge", {{"height", s.ridge_height}, {"length", s.ridge_length}}}};
-  const StudyValues sv = study_values(device);
+  const StudyValues sv = study_values(device.study);
   m["study"] = {{"max_force", sv.max_force},
                 {"max_speed_at_jaw_open", sv.speed_at_open},
                 {"max_speed_at_exit", sv.speed_at_exit}};
@@ -247,7 +281,7 @@ std::string comparison_table(const nlohmann::json& by_device) {
     t += "| " + name + " |";
     for (const auto& d : devices) {
       const nlohmann::json& m = by_device.at(d);
-      const double v = value(m), s = study(d);
+      const double v = value(m), s = study(m);
       // NaN marks an event that did not happen (a jaw that never opens).
       t += std::isnan(v) ? std::string(" never |") : " " + fixed(v, digits) + " |";
       t += s > 0.0 && !std::isnan(v) ? " " + fixed(s, digits) + " (x" + fixed(v / s, 2) + ") |"
@@ -256,11 +290,17 @@ std::string comparison_table(const nlohmann::json& by_device) {
     }
     t += "\n";
   };
-  const auto none = [](const std::string&) { return 0.0; };
+  const auto none = [](const nlohmann::json&) { return 0.0; };
+  // The study's value for the device it stands for (metrics' "study"; 0 where it gives none).
+  const auto study_of = [](const char* key) {
+    return [key](const nlohmann::json& m) {
+      return m.contains("study") ? m["study"].value(key, 0.0) : 0.0;
+    };
+  };
   row(
       "max resultant force on the device (N)",
       [](const nlohmann::json& m) { return m["force"]["device"]["max"].get<double>(); },
-      [](const std::string& d) { return study_values(d).max_force; }, 2);
+      study_of("max_force"), 2);
   row(
       "time of max force (s)",
       [](const nlohmann::json& m) { return m["force"]["device"]["time"].get<double>(); }, none, 3);
@@ -284,11 +324,11 @@ std::string comparison_table(const nlohmann::json& by_device) {
       [](const nlohmann::json& m) {
         return m["velocity"]["at_jaw_open"]["max_speed"].get<double>();
       },
-      [](const std::string& d) { return study_values(d).speed_at_open; }, 3);
+      study_of("max_speed_at_jaw_open"), 3);
   row(
       "max particle speed as the punch leaves (m/s)",
       [](const nlohmann::json& m) { return m["velocity"]["at_exit"]["max_speed"].get<double>(); },
-      [](const std::string& d) { return study_values(d).speed_at_exit; }, 3);
+      study_of("max_speed_at_exit"), 3);
   row(
       "displaced particles",
       [](const nlohmann::json& m) { return m["disturbance"]["displaced"].get<double>(); }, none, 0);

@@ -11,14 +11,19 @@
 
 namespace clod {
 
-/// The study's values (Section 3.2) for a device, for the comparison: max force (N), max
-/// particle speed at the jaw-opening event and as the punch leaves (m/s).
+/// The study's values (Section 3.2) for a device (square, cone, bionic; zeros for any other), for
+/// the comparison: max force (N), max particle speed at the jaw-opening event and as the punch
+/// leaves (m/s).
 struct StudyValues {
   double max_force = 0.0, speed_at_open = 0.0, speed_at_exit = 0.0;
 };
 StudyValues study_values(const std::string& device);
 
-nlohmann::json measure_pass(const std::string& run_dir, const std::string& device,
+/// The device itself: its kind and parameters (or STL file), envelope, volume and the part of
+/// it within the insertion depth of its tip (geometry/immersion).
+nlohmann::json device_json(const HoleformDevice& device, double insertion_depth);
+
+nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
                             const HoleformExperiment& x, const SeederLayout& layout);
 
 /// The comparison of several devices' metrics as a Markdown table (with the study's values

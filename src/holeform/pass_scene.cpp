@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <variant>
 
 #include "io/scene_error.hpp"
 #include "io/scene_spec.hpp"
@@ -45,9 +46,8 @@ BedInfo describe_bed(const std::string& bed_scene, const std::string& bed_csv) {
 }
 
 std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
-                            const std::string& device, const SeederLayout& layout,
-                            const std::string& mjcf_file) {
-  const SeederParams& p = x.seeder;
+                            const HoleformDevice& device, const SeederParams& p,
+                            const SeederLayout& layout, const std::string& mjcf_file) {
   const YAML::Node source = YAML::LoadFile(bed.scene_file);
   YAML::Node root;
   YAML::Node sim;
@@ -65,16 +65,23 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
 
   YAML::Node meshes(YAML::NodeType::Sequence);
   YAML::Node bodies;
-  const std::string shape = punch_shape_of(device, x.file);
   for (int k = 0; k < p.punches; ++k) {
     const std::string suffix = std::to_string(k);
     const MountPlacement pm = punch_mount(p, layout, k);
     YAML::Node punch;
     punch["name"] = "punch" + suffix;
-    punch["shape"]["kind"] = shape;
-    punch["shape"]["length"] = p.punch_length;
-    punch["shape"]["width"] = p.punch_width;
-    punch["shape"]["thickness"] = p.punch_thickness;
+    if (device.punch) {
+      // Every parameter, defaults included, so the pass scene records the reading it ran.
+      punch["shape"]["kind"] = std::string("punch-") + punch_kind_name(device.punch->kind);
+      for (const auto& [key, value] : punch_parameters(*device.punch)) {
+        if (const double* v = std::get_if<double>(&value))
+          punch["shape"][key] = *v;
+        else
+          punch["shape"][key] = std::get<std::string>(value);
+      }
+    } else {
+      punch["stl"] = kPassPunchStl;
+    }
     punch["material"] = bed.tool_material;
     punch["rotate"]["axis"] = seq({0, 1, 0});
     punch["rotate"]["angle_deg"] = pm.angle_deg;
@@ -131,8 +138,8 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
 
   YAML::Emitter e;
   e << root;
-  return std::string("# Pass of the ") + device + " hole seeder over the bed of " + bed.scene_file +
-         ", written by clod holeform from " + x.file +
+  return std::string("# Pass of the ") + device.name + " hole seeder over the bed of " +
+         bed.scene_file + ", written by clod holeform from " + x.file +
          ".\n# t = 0 here is t = " + std::to_string(layout.start_time) +
          " s on the study's clock.\n" + e.c_str() + "\n";
 }

@@ -23,9 +23,16 @@ struct BedInfo {
 /// if it has no box wall.
 BedInfo describe_bed(const std::string& bed_scene, const std::string& bed_csv);
 
-/// YAML text of the pass scene for one device; `mjcf_file` is written beside it.
+/// The file name, in the pass folder, of an STL device's punch as the pass scene reads it (the
+/// device's mesh in the punch frame, written by clod holeform beside pass.yaml).
+inline constexpr const char* kPassPunchStl = "punch.stl";
+
+/// YAML text of the pass scene for one device, on the seeder `seeder` (the experiment's, with
+/// the device's envelope: seeder_for_device) laid out as `layout`; `mjcf_file` is written beside
+/// it. A generated punch is written as a shape with every parameter of its reading; an STL
+/// device as `stl: punch.stl` (kPassPunchStl).
 std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
-                            const std::string& device, const SeederLayout& layout,
-                            const std::string& mjcf_file);
+                            const HoleformDevice& device, const SeederParams& seeder,
+                            const SeederLayout& layout, const std::string& mjcf_file);
 
 }  // namespace clod

@@ -56,6 +56,27 @@ std::string quat_y(double angle) {
   return num(std::cos(0.5 * angle)) + " 0 " + num(std::sin(0.5 * angle)) + " 0";
 }
 
+// When depth(t) (> 0: in the soil at the bottom time) last becomes positive before the
+// bottom time and first stops being so after it: sampled every 2 mrad of wheel rotation from
+// the bottom outwards, then bisected to round-off.
+template <class Depth>
+SoilContact soil_crossings(const SeederParams& p, const SeederLayout& l, const Depth& depth) {
+  const double step = 0.002 / l.omega;
+  const auto crossing = [&](double direction) {
+    double inside = p.bottom_time, outside = p.bottom_time;
+    while (depth(outside) > 0.0) {
+      inside = outside;
+      outside += direction * step;
+    }
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (depth(mid) > 0.0 ? inside : outside) = mid;
+    }
+    return 0.5 * (inside + outside);
+  };
+  return {crossing(-1.0), crossing(+1.0)};
+}
+
 }  // namespace
 
 SeederLayout layout_seeder(const SeederParams& p, double surface, const Vec3& hole_centre) {
@@ -80,33 +101,40 @@ SeederLayout layout_seeder(const SeederParams& p, double surface, const Vec3& ho
   l.omega = (1.0 + p.slip) * p.forward_speed / l.rolling_radius;
   l.surface = surface;
   l.hole_centre = {hole_centre.x, hole_centre.y, surface};
-  // Entry and exit: the tip crosses the surface; sampled finely, then bisected.
-  const auto tip_depth = [&](double t) { return surface - punch_tip(p, l, 0, t).z; };
-  const double step = 0.002 / l.omega;  // 2 mrad of wheel rotation
-  const auto crossing = [&](double direction) {
-    double inside = p.bottom_time, outside = p.bottom_time;
-    while (tip_depth(outside) > 0.0) {
-      inside = outside;
-      outside += direction * step;
-    }
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (inside + outside);
-      (tip_depth(mid) > 0.0 ? inside : outside) = mid;
-    }
-    return 0.5 * (inside + outside);
-  };
-  l.enter_time = crossing(-1.0);
-  l.exit_time = crossing(+1.0);
-  l.start_time = std::max(0.0, l.enter_time - p.lead_time);
-  l.end_time = l.exit_time + p.after_exit;
-  l.hub_at_start = hub_at(p, l, l.start_time);
-  l.wheel_angle_at_start = wheel_angle(p, l, l.start_time);
+  // Entry and exit: the tip crosses the surface.
+  const SoilContact tip =
+      soil_crossings(p, l, [&](double t) { return surface - punch_tip(p, l, 0, t).z; });
+  l.enter_time = l.contact_enter_time = tip.enter;
+  l.exit_time = l.contact_exit_time = tip.exit;
+  set_span(p, l, std::max(0.0, l.enter_time - p.lead_time), l.exit_time + p.after_exit);
   return l;
 }
 
-Vec3 punch_tip(const SeederParams& p, const SeederLayout& l, int k, double t) {
+void set_span(const SeederParams& p, SeederLayout& l, double start, double end) {
+  l.start_time = start;
+  l.end_time = end;
+  l.hub_at_start = hub_at(p, l, l.start_time);
+  l.wheel_angle_at_start = wheel_angle(p, l, l.start_time);
+}
+
+Vec3 punch_point(const SeederParams& p, const SeederLayout& l, int k, double t, const Vec3& q) {
   const double a = wheel_angle(p, l, t) + 2.0 * kPi * k / p.punches;
-  return hub_at(p, l, t) + rotate_y(a, tip_in_wheel(p, l.root_radius));
+  const Vec3 in_wheel = rotate_y(mount_angle(p), q) + Vec3{0, 0, -l.root_radius};
+  return hub_at(p, l, t) + rotate_y(a, in_wheel);
+}
+
+Vec3 punch_tip(const SeederParams& p, const SeederLayout& l, int k, double t) {
+  return punch_point(p, l, k, t, {0, 0, -p.punch_length});
+}
+
+SoilContact punch_soil_contact(const SeederParams& p, const SeederLayout& l,
+                               const std::vector<Vec3>& points) {
+  if (points.empty()) return {l.enter_time, l.exit_time};
+  return soil_crossings(p, l, [&](double t) {
+    double depth = -1e300;
+    for (const Vec3& q : points) depth = std::max(depth, l.surface - punch_point(p, l, 0, t, q).z);
+    return depth;
+  });
 }
 
 MountPlacement punch_mount(const SeederParams& p, const SeederLayout& l, int k) {

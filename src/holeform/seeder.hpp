@@ -10,6 +10,7 @@
 // 0.6 s events); the simulation starts just before the punch reaches the soil, at start_time,
 // so the DEM does not spend steps on a punch in the air.
 #include <string>
+#include <vector>
 
 #include "math/quat.hpp"
 #include "math/vec3.hpp"
@@ -54,7 +55,10 @@ struct SeederLayout {
   double surface = 0.0;         ///< bed surface height (m)
   Vec3 hole_centre;             ///< where the axle is above at the bottom time, on the surface
   double enter_time = 0.0, exit_time = 0.0;  ///< tip below the surface in between (s)
-  double start_time = 0.0, end_time = 0.0;   ///< of the simulated span (s, study clock)
+  /// Any part of the punch below the surface in between (s): the tip's times unless set from
+  /// punch_soil_contact.
+  double contact_enter_time = 0.0, contact_exit_time = 0.0;
+  double start_time = 0.0, end_time = 0.0;  ///< of the simulated span (s, study clock)
   Vec3 hub_at_start;
   double wheel_angle_at_start = 0.0;  ///< rad about +y; 0 = punch 0 straight down
 };
@@ -65,6 +69,25 @@ SeederLayout layout_seeder(const SeederParams& p, double surface, const Vec3& ho
 
 /// The punch tip of punch k at time t (study clock), world frame.
 Vec3 punch_tip(const SeederParams& p, const SeederLayout& l, int k, double t);
+
+/// A punch-frame point of punch k at time t (study clock), world frame. punch_tip is the
+/// point (0, 0, −punch_length).
+Vec3 punch_point(const SeederParams& p, const SeederLayout& l, int k, double t, const Vec3& q);
+
+/// When any of `points` (punch-frame points of punch 0: its mesh's vertices) first comes below
+/// the surface, and when the last leaves it. The layout's own times follow the axis point at
+/// the tip; a punch whose lowest point lies off the axis (the bionic's claw tip at one edge, a
+/// frustum's rim) meets the soil before it and leaves after it. Requires the points to reach
+/// the surface at the bottom time.
+struct SoilContact {
+  double enter = 0.0, exit = 0.0;  ///< s, study clock
+};
+SoilContact punch_soil_contact(const SeederParams& p, const SeederLayout& l,
+                               const std::vector<Vec3>& points);
+
+/// Sets the simulated span to [start, end] (study clock), moving the hub and wheel angle at the
+/// start with it: so that several devices, or a punch wider than its axis, share one span.
+void set_span(const SeederParams& p, SeederLayout& l, double start, double end);
 
 /// Rigid placement of a punch-frame point of punch k at the start (world frame): rotation
 /// about +y by angle_deg, then the translation.

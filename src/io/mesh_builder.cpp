@@ -1,8 +1,10 @@
 #include "io/mesh_builder.hpp"
 
 #include <map>
+#include <optional>
 #include <set>
 
+#include "geometry/punch_spec.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "io/scene_error.hpp"
@@ -23,6 +25,9 @@ class ShapeParams {
   }
   int count(const char* key, int fallback) { return static_cast<int>(get(key, fallback)); }
   void finish() const {
+    for (const auto& [key, word] : spec_.shape_words) {
+      throw SceneError(spec_.where + ".shape." + key + ": expected a number, got '" + word + "'");
+    }
     for (const auto& [key, value] : values_) {
       if (!used_.count(key)) {
         std::string known;
@@ -39,16 +44,27 @@ class ShapeParams {
   std::set<std::string> used_;
 };
 
+// A punch through the one key table of geometry/punch_spec, so scene files, `clod shape` and
+// hole-forming experiments read its parameters alike.
+TriangleMesh punch(const MeshSpec& spec, PunchKind kind) {
+  PunchSpec p;
+  p.kind = kind;
+  const auto set = [&](const std::string& key, const PunchValue& value) {
+    try {
+      set_punch_parameter(p, key, value);
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(spec.where + ".shape." + e.what());
+    }
+  };
+  for (const auto& [key, value] : spec.shape_params) set(key, value);
+  for (const auto& [key, word] : spec.shape_words) set(key, word);
+  return make_punch(p);
+}
+
 TriangleMesh generated(const MeshSpec& spec, bool& open_surface) {
   ShapeParams p(spec);
   TriangleMesh mesh;
   open_surface = false;
-  auto punch_size = [&](PunchDimensions d) {
-    d.length = p.get("length", d.length);
-    d.width = p.get("width", d.width);
-    d.thickness = p.get("thickness", d.thickness);
-    return d;
-  };
   if (spec.shape == "plate") {
     PlateParams q;
     q.length = p.get("length", q.length);
@@ -80,23 +96,9 @@ TriangleMesh generated(const MeshSpec& spec, bool& open_surface) {
     q.rings = p.count("rings", q.rings);
     open_surface = true;
     mesh = make_funnel(q);
-  } else if (spec.shape == "punch-square") {
-    SquarePunchParams q;
-    q.size = punch_size(q.size);
-    q.tip_length = p.get("tip_length", q.tip_length);
-    mesh = make_square_punch(q);
-  } else if (spec.shape == "punch-cone") {
-    ConePunchParams q;
-    q.size = punch_size(q.size);
-    q.tip_length = p.get("tip_length", q.size.length);
-    q.segments = p.count("segments", q.segments);
-    mesh = make_cone_punch(q);
-  } else if (spec.shape == "punch-bionic") {
-    BionicPunchParams q;
-    q.size = punch_size(q.size);
-    q.tip_thickness = p.get("tip_thickness", q.size.thickness);
-    q.stations = p.count("stations", q.stations);
-    mesh = make_bionic_punch(q);
+  } else if (const std::optional<PunchKind> kind = punch_kind_from_name(spec.shape);
+             kind && spec.shape.rfind("punch-", 0) == 0) {
+    return punch(spec, *kind);
   } else if (spec.shape == "jaw") {
     HingedJawParams q;
     q.length = p.get("length", q.length);

@@ -475,8 +475,15 @@ MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& s
     for (const auto& entry : shape.node()) {
       const std::string key = entry.first.as<std::string>();
       if (key == "kind") continue;
-      m.shape_params.emplace_back(
-          key, YamlReader(entry.second, shape.path() + "." + key, r.file()).as_number());
+      const YamlReader value(entry.second, shape.path() + "." + key, r.file());
+      // A scalar that is not a number is a word (a punch's mapping: equal); whether the shape
+      // takes a word there is the mesh builder's to say.
+      double number = 0.0;
+      if (entry.second.IsScalar() && !YAML::convert<double>::decode(entry.second, number)) {
+        m.shape_words.emplace_back(key, entry.second.Scalar());
+      } else {
+        m.shape_params.emplace_back(key, value.as_number());
+      }
     }
   }
   m.material = r.text("material");

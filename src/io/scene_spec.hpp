@@ -90,7 +90,8 @@ struct MeshSpec {
   std::string stl_path;  ///< resolved against the scene folder; empty for a shape
   double scale = 1.0;    ///< STL coordinates x scale = metres
   std::string shape;     ///< plate, box, cylinder, funnel, punch-square, punch-cone, punch-bionic
-  std::vector<std::pair<std::string, double>> shape_params;  ///< dimensions in m, counts
+  std::vector<std::pair<std::string, double>> shape_params;      ///< dimensions in m, counts
+  std::vector<std::pair<std::string, std::string>> shape_words;  ///< words (bionic mapping)
   std::string material;
   Vec3 translate;  ///< applied after rotate (m)
   Vec3 rotate_axis{0, 0, 1};

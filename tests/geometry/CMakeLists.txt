@@ -13,6 +13,8 @@ add_executable(geometry_tests
   closest_point_test.cpp
   stl_test.cpp
   shapes_test.cpp
+  immersion_test.cpp
+  punch_spec_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE clod_geometry GTest::gtest_main)
 if(TARGET CLI11::CLI11)

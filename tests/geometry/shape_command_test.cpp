@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cmd_shape.hpp"
+#include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "temp_folder.hpp"
 
@@ -90,8 +91,9 @@ TEST(ShapeCommand, OpenSurfacesAreSaidToBeOpen) {
 TEST(ShapeCommand, MountsOnAWheel) {
   test::TempFolder dir;
   const std::string path = dir.file("cone.stl");
-  const Result r = run({"shape", "punch-cone", "--wheel-radius", "0.15", "--inclination-deg", "80",
-                        "--ascii", "--out", path});
+  // A pointed cone (--tip-width 0), so that it has an apex to find.
+  const Result r = run({"shape", "punch-cone", "--tip-width", "0", "--wheel-radius", "0.15",
+                        "--inclination-deg", "80", "--ascii", "--out", path});
   ASSERT_EQ(r.code, 0) << r.err;
   const TriangleMesh m = read_stl(path);
   // The apex is 74 mm from the rim point (0, 0, −0.15), 10° off the radial direction.
@@ -102,6 +104,44 @@ TEST(ShapeCommand, MountsOnAWheel) {
   const Vec3 d = apex - Vec3{0, 0, -0.15};
   EXPECT_NEAR(norm(d), 0.074, 1e-12);
   EXPECT_NEAR(std::atan2(-d.x, -d.z) * 180 / 3.14159265358979323846, 10.0, 1e-9);
+}
+
+TEST(ShapeCommand, PunchReadingsAndTheImmersedPart) {
+  test::TempFolder dir;
+  const std::string path = dir.file("b.stl");
+  Result r = run({"shape", "punch-bionic", "--mapping", "stretched", "--immersion", "0.03,0.04",
+                  "--ascii", "--out", path});
+  ASSERT_EQ(r.code, 0) << r.err;
+  BionicPunchParams stretched;
+  stretched.mapping = BionicMapping::stretched;
+  const TriangleMesh b = read_stl(path);
+  EXPECT_NEAR(signed_volume(b), signed_volume(make_bionic_punch(stretched)), 1e-15);
+  EXPECT_TRUE(contains(r.out, "volume_m3")) << r.out;
+  EXPECT_TRUE(contains(r.out, "frontal_m2")) << r.out;
+  EXPECT_TRUE(contains(r.out, "      0.03 ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "      0.04 ")) << r.out;
+
+  r = run({"shape", "punch-bionic", "--mapping", "curly", "--out", dir.file("c.stl")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "use equal or stretched")) << r.err;
+  r = run({"shape", "punch-square", "--mapping", "equal", "--out", dir.file("c.stl")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--mapping does not apply to punch-square")) << r.err;
+  r = run({"shape", "punch-square", "--immersion", "0.03,-1", "--out", dir.file("c.stl")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--immersion")) << r.err;
+  r = run({"shape", "cylinder", "--immersion", "0.03", "--out", dir.file("c.stl")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--immersion does not apply to cylinder")) << r.err;
+  ASSERT_EQ(run({"shape", "punch-cone", "--tip-width", "0.02", "--tip-length", "0.05", "--ascii",
+                 "--out", dir.file("cone.stl")})
+                .code,
+            0);
+  ConePunchParams cone;
+  cone.tip_width = 0.02;
+  cone.tip_length = 0.05;
+  EXPECT_NEAR(signed_volume(read_stl(dir.file("cone.stl"))), signed_volume(make_cone_punch(cone)),
+              1e-15);
 }
 
 TEST(ShapeCommand, RefusesWhatDoesNotApply) {

@@ -141,15 +141,16 @@ TEST(Shapes, FunnelIsAnOpenSurfaceFacingTheAxis) {
   EXPECT_NEAR(surface_area(m), kPi * (0.07 + 0.013) * slant, 2e-3 * surface_area(m));
 }
 
-TEST(Shapes, SquarePunch) {
-  const SquarePunchParams p;
+TEST(Shapes, SquarePunchHasAShortTip) {
+  const SquarePunchParams p;  // 6 mm pyramid: "similar upper and lower widths"
+  EXPECT_EQ(p.tip_length, 0.006);
   const TriangleMesh m = make_square_punch(p);
   expect_closed(m);
   expect_size(m, 0.0363, 0.030, 0.074);
   EXPECT_EQ(m.triangles.size(), 14u);
   EXPECT_EQ(bounding_box(m).max.z, 0.0);
   EXPECT_EQ(bounding_box(m).min.z, -0.074);
-  const double w = 0.0363, t = 0.030, l = 0.074, tip = 0.030;
+  const double w = 0.0363, t = 0.030, l = 0.074, tip = 0.006;
   EXPECT_NEAR(signed_volume(m), w * t * (l - tip) + w * t * tip / 3, 1e-17);
   // One apex on the axis.
   int apex = 0;
@@ -163,20 +164,70 @@ TEST(Shapes, SquarePunch) {
   EXPECT_NEAR(signed_volume(py), w * t * l / 3, 1e-17);
 }
 
-TEST(Shapes, ConePunch) {
-  const ConePunchParams p;
+TEST(Shapes, SquarePunchFlatOrTruncatedTip) {
+  const double w = 0.0363, t = 0.030, l = 0.074;
+  SquarePunchParams flat;
+  flat.tip_length = 0.0;  // a prism with a flat end
+  const TriangleMesh f = make_square_punch(flat);
+  expect_closed(f);
+  expect_size(f, w, t, l);
+  EXPECT_EQ(f.triangles.size(), 12u);
+  EXPECT_NEAR(signed_volume(f), w * t * l, 1e-17);
+  SquarePunchParams truncated;
+  truncated.tip_length = 0.010;
+  truncated.tip_width = 0.0121;  // a third of the width: end face 12.1 x 10 mm
+  const TriangleMesh c = make_square_punch(truncated);
+  expect_closed(c);
+  expect_size(c, w, t, l);
+  const double r = 0.0121 / w;
+  EXPECT_NEAR(signed_volume(c), w * t * (l - 0.010) + w * t * 0.010 * (1 + r + r * r) / 3, 1e-17);
+  int end = 0;
+  for (const Vec3& v : c.vertices)
+    if (v.z == -l) {
+      ++end;
+      EXPECT_NEAR(std::abs(v.x), 0.5 * 0.0121, 1e-17);
+      EXPECT_NEAR(std::abs(v.y), 0.5 * t * r, 1e-17);
+    }
+  EXPECT_EQ(end, 4);
+}
+
+TEST(Shapes, ConePunchIsAFrustumWideningUpwards) {
+  const ConePunchParams p;  // frustum, tip a third of the root
   const TriangleMesh m = make_cone_punch(p);
   expect_closed(m);
   expect_size(m, 0.0363, 0.030, 0.074);
   const double n = 64, a = 0.0363 / 2, b = 0.015, l = 0.074;
   const double base = 0.5 * n * a * b * std::sin(2 * kPi / n);
+  const double r = 0.012 / 0.0363;
+  EXPECT_NEAR(signed_volume(m), base * l * (1 + r + r * r) / 3, 1e-17);
+  // The tip is the root ellipse scaled by r, closed by a flat cap.
+  for (const Vec3& v : m.vertices)
+    if (v.z == -l) {
+      EXPECT_LE(std::hypot(v.x / (r * a), v.y / (r * b)), 1 + 1e-12);
+    }
+  int tip = 0;
+  for (const Vec3& v : m.vertices) tip += v.z == -l;
+  EXPECT_GE(tip, 64);  // the ring (and its cap's centre, up to round-off)
+}
+
+TEST(Shapes, ConePunchReadings) {
+  const double n = 64, a = 0.0363 / 2, b = 0.015, l = 0.074;
+  const double base = 0.5 * n * a * b * std::sin(2 * kPi / n);
+  ConePunchParams cone;  // the full cone (this code's reading before issue 10)
+  cone.tip_width = 0.0;
+  const TriangleMesh m = make_cone_punch(cone);
+  expect_closed(m);
+  expect_size(m, 0.0363, 0.030, 0.074);
   EXPECT_NEAR(signed_volume(m), base * l / 3, 1e-17);
-  ConePunchParams blunt = p;
-  blunt.tip_length = 0.04;
-  const TriangleMesh c = make_cone_punch(blunt);
+  ConePunchParams tipped = cone;  // a cylinder with a conical tip
+  tipped.tip_length = 0.04;
+  const TriangleMesh c = make_cone_punch(tipped);
   expect_closed(c);
   expect_size(c, 0.0363, 0.030, 0.074);
   EXPECT_NEAR(signed_volume(c), base * (0.034 + 0.04 / 3), 1e-17);
+  ConePunchParams shorter;  // the tapered part follows a changed length when not given
+  shorter.size.length = 0.05;
+  expect_size(make_cone_punch(shorter), 0.0363, 0.030, 0.05);
 }
 
 TEST(Shapes, BionicCurveOfEq8) {
@@ -192,8 +243,9 @@ TEST(Shapes, BionicCurveOfEq8) {
   EXPECT_THROW(rising.minimum_x(), std::invalid_argument);
 }
 
-TEST(Shapes, BionicPunchFollowsTheMappedContour) {
-  const BionicPunchParams p;
+TEST(Shapes, BionicStretchedFollowsTheMappedContour) {
+  BionicPunchParams p;
+  p.mapping = BionicMapping::stretched;  // this code's reading before issue 10
   const TriangleMesh m = make_bionic_punch(p);
   expect_closed(m);
   expect_size(m, 0.0363, 0.030, 0.074);
@@ -235,6 +287,67 @@ TEST(Shapes, BionicPunchFollowsTheMappedContour) {
   EXPECT_NEAR(signed_volume(m), integral, 2e-3 * integral);  // trapezoids between 64 stations
 }
 
+TEST(Shapes, BionicEqualKeepsTheCurvesShape) {
+  const BionicPunchParams p;  // mapping: equal
+  EXPECT_EQ(p.mapping, BionicMapping::equal);
+  const TriangleMesh m = make_bionic_punch(p);
+  expect_closed(m);
+  expect_size(m, 0.0363, 0.030, 0.074);
+  // The contour is Eq. 8 turned so that its chord lies along the axis and scaled by one factor,
+  // L / C: take points of the curve, map them independently, and find them on the contour.
+  const BionicCurve f;
+  const double x_min = f.minimum_x();
+  const double cx = x_min, cy = f(x_min) - f(0);
+  const double c = std::hypot(cx, cy), k = 0.074 / c;
+  for (double x : {10.0, 45.0, 91.0, 150.0, 180.0}) {
+    const double px = x, py = f(x) - f(0);
+    const double along = (px * cx + py * cy) / c;  // along the chord
+    const double off = (px * cy - py * cx) / c;    // from it, to the side the curve lies on
+    EXPECT_GT(off, 0.0);
+    EXPECT_NEAR(bionic_contour_x(p, k * along), -0.5 * 0.0363 + k * off, 1e-12) << x;
+  }
+  // Equal scale: the contour's deepest hollow is the curve's sagitta times L / C: 1.44 mm.
+  double hollow = -1;
+  for (int i = 0; i <= 740; ++i) hollow = std::max(hollow, bionic_contour_x(p, 0.074 * i / 740));
+  EXPECT_NEAR(hollow + 0.5 * 0.0363, 1.4405e-3, 1e-6);
+  // The back face runs straight from (W/2, 0) to the tip at (−W/2, −L): the punch narrows
+  // downwards, "a larger upper width and smaller lower width".
+  // The widths docs/shapes.md quotes at 10, 25, 50, 75 and 90 % of the depth.
+  const double quoted[] = {32.2e-3, 26.2e-3, 16.7e-3, 7.9e-3, 3.1e-3};
+  const double at[] = {0.1, 0.25, 0.5, 0.75, 0.9};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(bionic_punch_width(p, 0.074 * at[i]), quoted[i], 0.06e-3);
+  EXPECT_EQ(bionic_back_x(p, 0.0), 0.5 * 0.0363);
+  EXPECT_EQ(bionic_back_x(p, 0.074), -0.5 * 0.0363);
+  EXPECT_NEAR(bionic_punch_width(p, 0.037),
+              0.5 * 0.0363 - (bionic_contour_x(p, 0.037) + 0.5 * 0.0363), 1e-15);
+  for (int i = 1; i < 74; ++i) {
+    const double s = 0.001 * i;
+    EXPECT_LT(bionic_punch_width(p, s), bionic_punch_width(p, s - 0.001));
+  }
+  // Every vertex lies on the back face or on the contour.
+  for (const Vec3& v : m.vertices) {
+    const double s = -v.z;
+    const bool on_back = std::abs(v.x - bionic_back_x(p, s)) < 1e-15;
+    const bool on_contour = std::abs(v.x - bionic_contour_x(p, s)) < 1e-15;
+    EXPECT_TRUE(on_back || on_contour) << v.x << " " << v.z;
+  }
+  // Volume: ∫ w(s) t ds (Simpson), within the trapezoids' error of 64 stations.
+  double integral = 0;
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) {
+    const double weight = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+    integral += weight * bionic_punch_width(p, 0.074 * i / n);
+  }
+  integral *= 0.030 * 0.074 / n / 3;
+  EXPECT_NEAR(signed_volume(m), integral, 1e-4 * integral);
+  // With tip_width = W the back face is x = W/2: a prism with one curved face.
+  BionicPunchParams prism = p;
+  prism.tip_width = 0.0363;
+  const TriangleMesh q = make_bionic_punch(prism);
+  expect_closed(q);
+  expect_size(q, 0.0363, 0.030, 0.074);
+}
+
 TEST(Shapes, BionicPunchVariantsStayClosed) {
   BionicPunchParams point;
   point.tip_thickness = 0.0;  // tapers to a single apex
@@ -244,12 +357,19 @@ TEST(Shapes, BionicPunchVariantsStayClosed) {
   int apex = 0;
   for (const Vec3& v : a.vertices) apex += v.z == -0.074;
   EXPECT_EQ(apex, 1);
-  for (int stations : {2, 3, 17, 200}) {
-    BionicPunchParams q;
-    q.stations = stations;
-    q.tip_thickness = 0.01;
-    expect_closed(make_bionic_punch(q));
-  }
+  for (BionicMapping mapping : {BionicMapping::equal, BionicMapping::stretched})
+    for (int stations : {2, 3, 17, 200})
+      for (double tip_width : {0.0, 0.005, 0.0363}) {
+        BionicPunchParams q;
+        q.mapping = mapping;
+        q.stations = stations;
+        q.tip_thickness = 0.01;
+        q.tip_width = tip_width;
+        const TriangleMesh b = make_bionic_punch(q);
+        expect_closed(b);
+        expect_size(b, 0.0363, 0.030, 0.074);
+        EXPECT_NEAR(bionic_punch_width(q, 0.074), tip_width, 1e-17);
+      }
 }
 
 TEST(Shapes, ShapesStayClosedUnderRigidMotion) {
@@ -294,6 +414,10 @@ TEST(Shapes, InvalidParametersNameTheParameter) {
             std::string::npos);
   SquarePunchParams s;
   s.tip_length = 0.1;
+  ConePunchParams cw;
+  cw.tip_width = 0.04;
+  EXPECT_NE(invalid_argument_message([&] { make_cone_punch(cw); }).find("cone_punch.tip_width"),
+            std::string::npos);
   EXPECT_NE(invalid_argument_message([&] { make_square_punch(s); }).find("tip_length"),
             std::string::npos);
   BionicPunchParams b;
