@@ -48,6 +48,7 @@ add_library(clod_holeform STATIC
   holeform/seeder.cpp
   holeform/experiment.cpp
   holeform/devices.cpp
+  holeform/bed_scene.cpp
   holeform/pass_scene.cpp
   holeform/pass_metrics.cpp
 )

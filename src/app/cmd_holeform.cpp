@@ -22,6 +22,7 @@
 #include "analysis/hole_metrics.hpp"
 #include "app/cmd_report.hpp"
 #include "geometry/stl.hpp"
+#include "holeform/bed_scene.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
@@ -112,14 +113,28 @@ int run_holeform(const HoleformArgs& a) {
   const fs::path out(a.out);
   fs::create_directories(out);
 
-  const std::string bed_scene = x.bed_scene;
+  // The bed scene: the experiment's, or that scene resized to the experiment's bin (written
+  // beside the bed, so that a changed bin builds a new bed).
+  std::string bed_scene = x.bed_scene;
+  bool bed_scene_changed = false;
+  const fs::path resized = out / "bed.yaml";
+  if (x.bin.resizes()) {
+    const std::string text = resized_bed_scene(x.bed_scene, x.bin, x.file);
+    bed_scene = resized.string();
+    bed_scene_changed = !fs::exists(resized) || read_text(resized) != text;
+    if (bed_scene_changed) write_file_atomically(resized, text);
+  } else if (fs::exists(resized)) {
+    // The bed there was built in a bin the experiment no longer asks for.
+    fs::remove(resized);
+    bed_scene_changed = true;
+  }
 
   // The bed, built once and shared by every device.
   std::string bed_csv = a.bed;
   if (bed_csv.empty()) {
     const fs::path bed_dir = out / "bed";
     bed_csv = (bed_dir / "particles.csv").string();
-    if (finished_run(bed_dir)) {
+    if (finished_run(bed_dir) && !bed_scene_changed) {
       std::printf("clod holeform: reusing the bed in %s\n", bed_dir.c_str());
     } else {
       std::printf("clod holeform: building the bed (%s) ...\n", bed_scene.c_str());

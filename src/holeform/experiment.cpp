@@ -139,6 +139,14 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
   return device;
 }
 
+void read_bin(const YamlReader& r, HoleformBin& b) {
+  r.allow_only({"length", "width", "depth", "scene_depth"});
+  if (r.has("length")) b.length = r.positive("length");
+  if (r.has("width")) b.width = r.positive("width");
+  if (r.has("depth")) b.depth = r.positive("depth");
+  b.scene_depth = r.positive("scene_depth", b.scene_depth);
+}
+
 }  // namespace
 
 const HoleformDevice& find_device(const HoleformExperiment& x, const std::string& name,
@@ -169,13 +177,14 @@ HoleformExperiment load_holeform_experiment(const std::string& path,
   HoleformExperiment x;
   x.file = path;
   const YamlReader top(root, "", path);
-  top.allow_only({"bed", "devices", "seeder", "analysis", "output", "threads"});
+  top.allow_only({"bed", "bin", "devices", "seeder", "analysis", "output", "threads"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   x.bed_scene = (dir / top.text("bed")).lexically_normal().string();
   if (!std::filesystem::exists(x.bed_scene)) {
     top.fail("bed", "no scene file " + x.bed_scene + " (relative to the experiment file)");
   }
   if (top.has("seeder")) read_seeder(top.child("seeder"), x.seeder);
+  if (top.has("bin")) read_bin(top.child("bin"), x.bin);
   // After the seeder: generated devices take its punch envelope unless they give their own.
   if (top.has("devices")) {
     const YamlReader d = top.child("devices");

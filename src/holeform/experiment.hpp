@@ -22,9 +22,21 @@ struct HoleformOutput {
   bool vtk = true;                    ///< first and last state of every pass as VTK
 };
 
+/// The soil bin, when the experiment resizes the bed scene's (docs/holeform.md): the bed scene's
+/// box wall and its factories' regions are stretched to it and the factories' amounts scaled
+/// by the volume, so each layer keeps its density and its share of the depth.
+struct HoleformBin {
+  std::optional<double> length;  ///< m, along x (travel); unset: the bed scene's
+  std::optional<double> width;   ///< m, along y; unset: the bed scene's
+  std::optional<double> depth;   ///< m of soil; unset: the bed scene's (scene_depth)
+  double scene_depth = 0.050;    ///< m: the soil depth the bed scene is built for
+  bool resizes() const { return length || width || depth; }
+};
+
 struct HoleformExperiment {
   std::string file;       ///< the experiment file
   std::string bed_scene;  ///< resolved path of the scene that builds the bed
+  HoleformBin bin;
   /// Default: the study's square, cone and bionic, each in its default reading.
   std::vector<HoleformDevice> devices;
   SeederParams seeder;

@@ -1,7 +1,8 @@
 // clod holeform end to end on a tiny bed (tests/mbd/data): the bed is built once, the pass
 // runs through MuJoCo, the metrics are consistent with the run's own files (the jaw's opening
 // from mechanism.csv, the force peak from forces.csv, the hole inside the bin and no deeper
-// than the punch went), a second invocation reruns nothing, and the report is drawn.
+// than the punch went), a second invocation reruns nothing, and the report is drawn; and an
+// STL device in a bin resized by the experiment.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -125,6 +126,59 @@ TEST(HoleformCommand, BadExperimentNamesTheKey) {
   log = run("holeform " + file.string() + " --out " + testing::TempDir() + "/bad", status);
   EXPECT_NE(status, 0);
   EXPECT_NE(log.find("insertion_depth"), std::string::npos) << log;
+}
+
+TEST(HoleformCommand, StlDeviceInAResizedBin) {
+  // A punch of one's own (here the cone, written by clod shape in millimetres) in a bin the
+  // experiment makes smaller than the bed scene's: the bed is built from the resized scene, the
+  // pass reads the device's mesh from its folder, and a changed bin builds a new bed.
+  const fs::path dir = fs::path(testing::TempDir()) / "holeform_stl";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int status = 0;
+  std::string log =
+      run("shape punch-cone --ascii --scale 1000 --out " + (dir / "mine.stl").string(), status);
+  ASSERT_EQ(status, 0) << log;
+  std::ofstream(dir / "experiment.yaml")
+      << "bed: " << CLOD_SOURCE_DIR << "/tests/mbd/data/tiny_bed.yaml\n"
+      << "bin: {length: 0.08, width: 0.04, scene_depth: 0.025}\n"
+      << "devices: [{name: mine, stl: mine.stl, scale: 0.001, study: cone}]\n"
+      << "seeder: {insertion_depth: 0.015, coupling_interval: 2.0e-4}\n"
+      << "output: {forces_interval: 0.002, section_interval: 0.02, section_half_width: 0.008, "
+         "vtk: false}\n";
+  const fs::path out = dir / "out";
+  const std::string args =
+      "holeform " + (dir / "experiment.yaml").string() + " --out " + out.string() + " -j 2";
+  log = run(args + " --no-report", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_TRUE(fs::exists(out / "bed.yaml"));
+  EXPECT_TRUE(fs::exists(out / "mine" / "punch.stl"));
+  const nlohmann::json all = read_json(out / "metrics.json");
+  const auto& bin = all["bed"]["bin"];
+  EXPECT_NEAR(bin["max"][0].get<double>() - bin["min"][0].get<double>(), 0.08, 1e-12);
+  EXPECT_NEAR(bin["max"][1].get<double>() - bin["min"][1].get<double>(), 0.04, 1e-12);
+  EXPECT_EQ(all["bed"]["particles"].get<int>(), 3 * 275);  // 430 x 0.8 x 0.8, rounded
+  const nlohmann::json& m = all["devices"]["mine"];
+  EXPECT_EQ(m["shape"]["kind"], "stl");
+  EXPECT_NEAR(m["shape"]["envelope"]["length"].get<double>(), 0.074, 1e-9);
+  EXPECT_GT(m["study"]["max_force"].get<double>(), 7.0);  // the study's cone beside it
+  EXPECT_GT(m["force"]["device"]["max"].get<double>(), 0.0);
+  EXPECT_GE(m["events"]["tip_enters_soil"].get<double>(),
+            m["events"]["punch_enters_soil"].get<double>());
+  // Another bin: a new bed.
+  log = run(args + " --no-report --set bin.length=0.06", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("building the bed"), std::string::npos) << log;
+  // No bin: the bed scene's own, so a new bed again and no resized scene left behind.
+  std::ofstream(dir / "experiment.yaml")
+      << "bed: " << CLOD_SOURCE_DIR << "/tests/mbd/data/tiny_bed.yaml\n"
+      << "devices: [{name: mine, stl: mine.stl, scale: 0.001}]\n"
+      << "seeder: {insertion_depth: 0.015, coupling_interval: 2.0e-4}\n";
+  log = run(args + " --no-report", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("building the bed"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "bed.yaml"));
+  EXPECT_EQ(read_json(out / "metrics.json")["devices"]["mine"]["study"]["max_force"], 0.0);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The experiment's devices: the default three in their default readings, entries with a kind
 // and parameters, the seeder's envelope followed unless an entry gives its own, an STL punch
 // placed by its bounding box, errors that name the file, line and key (a missing or open STL
-// among them), the pass scene each kind of device writes (and that it loads).
+// among them), the pass scene each kind of device writes (and that it loads), and the bed
+// scene resized to the experiment's bin.
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
@@ -13,6 +14,7 @@
 
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
+#include "holeform/bed_scene.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_scene.hpp"
 #include "io/mesh_builder.hpp"
@@ -79,6 +81,7 @@ TEST(HoleformDevices, DefaultsAreTheStudysThreeInTheirDefaultReadings) {
   }
   EXPECT_EQ(x.devices[2].punch->bionic.mapping, BionicMapping::equal);
   EXPECT_EQ(x.devices[0].punch->square.tip_length, SquarePunchParams{}.tip_length);
+  EXPECT_FALSE(x.bin.resizes());
 }
 
 TEST(HoleformDevices, EntriesWithAKindAndParameters) {
@@ -230,6 +233,47 @@ TEST(HoleformDevices, PassScenesRecordTheReadingOrTheStl) {
   // clod holeform writes the device's mesh beside pass.yaml; the pass scene reads it back.
   write_stl(x.devices[2].mesh, (f.path() / kPassPunchStl).string(), {StlFormat::ascii, 1.0, "p"});
   EXPECT_EQ(signed_volume(punch_of_pass(stl, f.path())), signed_volume(x.devices[2].mesh));
+}
+
+TEST(HoleformDevices, BinResizesTheBedScene) {
+  Folder f;
+  const HoleformExperiment x = load_holeform_experiment(
+      f.experiment("bin: {length: 0.2, width: 0.1, depth: 0.05, scene_depth: 0.025}\n"));
+  ASSERT_TRUE(x.bin.resizes());
+  const YAML::Node bed = YAML::Load(resized_bed_scene(x.bed_scene, x.bin, x.file));
+  const YAML::Node box = bed["walls"][0];
+  EXPECT_DOUBLE_EQ(box["max"][0].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(box["max"][1].as<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(box["max"][2].as<double>(), 0.16);          // 80 mm high for 25 mm, twice for 50
+  EXPECT_EQ(bed["factories"][0]["count"].as<int>(), 430 * 8);  // 2 x 2 x 2 the volume
+  EXPECT_DOUBLE_EQ(bed["factories"][1]["region"]["box"]["min"][2].as<double>(), 0.024);
+  EXPECT_DOUBLE_EQ(bed["factories"][2]["region"]["box"]["max"][0].as<double>(), 0.2);
+  // Only the length: the rest as the bed scene has it.
+  HoleformBin longer;
+  longer.length = 0.15;
+  const YAML::Node b2 = YAML::Load(resized_bed_scene(x.bed_scene, longer, x.file));
+  EXPECT_DOUBLE_EQ(b2["walls"][0]["max"][1].as<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(b2["walls"][0]["max"][2].as<double>(), 0.08);
+  EXPECT_EQ(b2["factories"][0]["count"].as<int>(), 645);
+  // What it cannot stretch is refused, naming the experiment and the bed scene.
+  const fs::path meshed = f.path() / "meshed_bed.yaml";
+  std::ofstream(meshed) << "walls: [{type: box, min: [0, 0, 0], max: [1, 1, 1], material: s}]\n"
+                        << "meshes: [{name: m, stl: m.stl, material: s}]\n";
+  try {
+    resized_bed_scene(meshed.string(), longer, "exp.yaml");
+    ADD_FAILURE();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("exp.yaml: bin: cannot resize the bed scene"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("meshes"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(error_of(f.experiment("bin: {length: 0.2, heigth: 0.1}\n")).find("bin.heigth"),
+            std::string::npos);
+  // --set makes the key where the file has none.
+  const HoleformExperiment y = load_holeform_experiment(f.experiment(""), {"bin.width=0.15"});
+  EXPECT_EQ(y.bin.width, 0.15);
+  EXPECT_FALSE(y.bin.length);
 }
 
 }  // namespace
