@@ -5,7 +5,14 @@
 # The scaled version for small machines: scaled.yaml. Every seeder value below is a default
 # (docs/holeform.md says where each comes from); --set seeder.forward_speed=1.0 changes one.
 bed: bed_study.yaml
+# The study's three devices in their default readings (docs/shapes.md has each with its
+# picture). Another reading is an entry with a name, such as
+#   {name: bionic-stretched, kind: bionic, mapping: stretched}
+#   {name: cone-tipped, kind: cone, tip_width: 0, tip_length: 0.030}
+# and a punch of your own {name: mine, stl: mine.stl, scale: 0.001} (docs/holeform.md).
 devices: [square, cone, bionic]
+# The bed scene's bin can be resized here instead of in the scene, e.g. the study's 150 mm
+# width: bin: {width: 0.15} (docs/holeform.md; a changed bin builds a new bed).
 seeder:
   tip_radius: 0.30         # m, axle to punch tip
   insertion_depth: 0.040   # m, tip below the surface at the lowest point
