@@ -120,6 +120,10 @@ def main(folder):
     present = list(metrics["devices"].keys())
     devices = [d for d in ("square", "cone", "bionic") if d in present] + \
         [d for d in present if d not in ("square", "cone", "bionic")]
+    # Devices of other names (another reading, a punch from an STL file) take the next colours.
+    extra = iter(["#8e44ad", "#d35400", "#16a085", "#7f8c8d", "#2c3e50", "#f39c12"] * 4)
+    for d in devices:
+        DEVICE_COLOURS.setdefault(d, next(extra))
     offset = metrics["layout"]["start_time"]
     figures = os.path.join(folder, "figures")
     os.makedirs(figures, exist_ok=True)
