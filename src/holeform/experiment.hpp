@@ -37,7 +37,8 @@ struct HoleformExperiment {
   std::string file;       ///< the experiment file
   std::string bed_scene;  ///< resolved path of the scene that builds the bed
   HoleformBin bin;
-  /// Default: the study's square, cone and bionic, each in its default reading.
+  /// As listed in devices:, or (without it) the study's square, cone and bionic in their default
+  /// readings; load_holeform_experiment fills it.
   std::vector<HoleformDevice> devices;
   SeederParams seeder;
   HoleformAnalysis analysis;
