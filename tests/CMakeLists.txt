@@ -48,6 +48,7 @@ clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
   io/creep_stop_test.cpp
+  io/punch_shapes_test.cpp
 )
 add_dependencies(io_tests clod)
 
@@ -67,6 +68,7 @@ if(TARGET clod_mbd)
     mbd/seeder_test.cpp
     mbd/holeform_command_test.cpp
     mbd/mechanism_scene_test.cpp
+    mbd/holeform_devices_test.cpp
   )
   target_link_libraries(mbd_tests PRIVATE clod_mbd clod_holeform)
   add_dependencies(mbd_tests clod)

@@ -1,9 +1,11 @@
 #pragma once
 // A hole-forming experiment file (scenes/holeform/*.yaml, docs/holeform.md): the bed scene,
 // the devices to compare, the seeder and its jaw, what to write and how to measure.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "holeform/devices.hpp"
 #include "holeform/seeder.hpp"
 
 namespace clod {
@@ -20,10 +22,24 @@ struct HoleformOutput {
   bool vtk = true;                    ///< first and last state of every pass as VTK
 };
 
+/// The soil bin, when the experiment resizes the bed scene's (docs/holeform.md): the bed scene's
+/// box wall and its factories' regions are stretched to it and the factories' amounts scaled
+/// by the volume, so each layer keeps its density and its share of the depth.
+struct HoleformBin {
+  std::optional<double> length;  ///< m, along x (travel); unset: the bed scene's
+  std::optional<double> width;   ///< m, along y; unset: the bed scene's
+  std::optional<double> depth;   ///< m of soil; unset: the bed scene's (scene_depth)
+  double scene_depth = 0.050;    ///< m: the soil depth the bed scene is built for
+  bool resizes() const { return length || width || depth; }
+};
+
 struct HoleformExperiment {
   std::string file;       ///< the experiment file
   std::string bed_scene;  ///< resolved path of the scene that builds the bed
-  std::vector<std::string> devices = {"square", "cone", "bionic"};
+  HoleformBin bin;
+  /// As listed in devices:, or (without it) the study's square, cone and bionic in their default
+  /// readings; load_holeform_experiment fills it.
+  std::vector<HoleformDevice> devices;
   SeederParams seeder;
   HoleformAnalysis analysis;
   HoleformOutput output;
@@ -34,7 +50,8 @@ struct HoleformExperiment {
 HoleformExperiment load_holeform_experiment(const std::string& path,
                                             const std::vector<std::string>& overrides = {});
 
-/// "square" -> "punch-square", ...; throws SceneError for an unknown device.
-std::string punch_shape_of(const std::string& device, const std::string& where);
+/// The device called `name`; throws SceneError (prefixed by `where`) listing the experiment's.
+const HoleformDevice& find_device(const HoleformExperiment& x, const std::string& name,
+                                  const std::string& where);
 
 }  // namespace clod
