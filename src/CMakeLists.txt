@@ -55,6 +55,8 @@ add_library(clod_holeform STATIC
 target_link_libraries(clod_holeform PUBLIC clod_io clod_analysis nlohmann_json::nlohmann_json)
 
 add_library(clod_app STATIC
+  app/command_line.cpp
+  app/exit_status.cpp
   app/clog_monitor.cpp
   app/creep_monitor.cpp
   app/cmd_repose.cpp

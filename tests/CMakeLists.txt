@@ -51,6 +51,12 @@ clod_test(io_tests
   io/punch_shapes_test.cpp
 )
 add_dependencies(io_tests clod)
+clod_test(app_tests
+  app/exit_status_test.cpp
+  app/exit_codes_test.cpp
+)
+target_link_libraries(app_tests PRIVATE clod_app)
+add_dependencies(app_tests clod)
 
 add_subdirectory(geometry)
 add_subdirectory(analysis)

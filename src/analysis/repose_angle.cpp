@@ -60,6 +60,11 @@ void check_options(const ReposeOptions& o) {
     throw ReposeError("directions: " + std::to_string(o.directions) +
                       ": measure in at least 4 azimuthal directions (the study uses 4)");
   }
+  // More directions than 0.1 degree apart add nothing but time (2e9 of them would run for hours).
+  if (o.directions > 3600) {
+    throw ReposeError("directions: " + std::to_string(o.directions) +
+                      ": at most 3600 azimuthal directions (0.1 degree apart)");
+  }
   if (!(o.fit_low >= 0.0 && o.fit_high <= 1.0 && o.fit_high - o.fit_low >= 0.1)) {
     throw ReposeError(
         format("fit range %g..%g: give fractions of the pile height with 0 <= low, high <= 1 and "

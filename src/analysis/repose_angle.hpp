@@ -41,15 +41,17 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/error.hpp"
 #include "math/vec3.hpp"
 
 namespace clod {
 
 /// No pile to measure (too few particles, a flat layer, a direction without a flank) or
 /// options out of range. The message says which and what was found.
-class ReposeError : public std::runtime_error {
+/// An InputError (exit 2): the file given is not a pile that can be measured.
+class ReposeError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct PileSphere {

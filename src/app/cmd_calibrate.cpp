@@ -13,6 +13,7 @@
 #include "calibrate/pipeline.hpp"
 #include "calibrate/scene_keys.hpp"
 #include "calibrate/subprocess_runner.hpp"
+#include "core/error.hpp"
 #include "doe/text_table.hpp"
 #include "io/scene_error.hpp"
 
@@ -55,7 +56,7 @@ void print_summary(const calibrate::CalibrationState& s, const std::string& out)
   std::cout << "  report: " << out << "/report.md (and report.html, calibration.json)\n";
 }
 
-int run(const CalibrateArgs& a, const calibrate::MpiContext& mpi) {
+void run(const CalibrateArgs& a, const calibrate::MpiContext& mpi) {
   const calibrate::CalibrationConfig config = calibrate::load_calibration(a.file, a.scale);
   if (a.threads_per_run < 1) throw SceneError("--threads-per-run must be at least 1");
   calibrate::PipelineOptions o;
@@ -70,8 +71,11 @@ int run(const CalibrateArgs& a, const calibrate::MpiContext& mpi) {
   const calibrate::CalibrationState s =
       calibrate::run_calibration(config, o, runner, mpi, std::cout);
   if (mpi.rank() == 0) print_summary(s, a.out);
-  const bool complete = s.stopped.empty() && s.confirmation && s.confirmation->ok;
-  return complete ? 0 : 3;
+  if (!s.stopped.empty()) throw ResultError("the calibration stopped: " + s.stopped);
+  if (!s.confirmation || !s.confirmation->ok) {
+    throw ResultError("the confirmation failed" +
+                      (s.confirmation ? ": " + s.confirmation->failure : std::string()));
+  }
 }
 
 }  // namespace
@@ -94,24 +98,28 @@ void register_calibrate_command(CLI::App& app) {
                 "Run again the points that failed in an earlier invocation");
   cmd->add_flag("--no-figures", a->no_figures, "Write the report without the pictures");
   cmd->callback([a] {
-    int code = 0;
     std::optional<calibrate::MpiContext> mpi;
     try {
       mpi.emplace();
-      code = run(*a, *mpi);
-    } catch (const SceneError& e) {
+      run(*a, *mpi);
+    } catch (const InputError&) {
       // Every rank reads the same files and meets the same error: rank 0 says it, all end.
-      if (!mpi || mpi->rank() == 0) std::cerr << "clod calibrate: error: " << e.what() << '\n';
-      code = 2;
+      if (mpi && mpi->rank() != 0) throw QuietExit{kExitBadInput};
+      throw;
+    } catch (const RefusedError&) {
+      if (mpi && mpi->rank() != 0) throw QuietExit{kExitRefused};
+      throw;
+    } catch (const ResultError&) {
+      if (mpi && mpi->rank() != 0) throw QuietExit{kExitResultFailed};
+      throw;
     } catch (const std::exception& e) {
-      std::cerr << "clod calibrate: error"
-                << (mpi && mpi->size() > 1 ? " on rank " + std::to_string(mpi->rank()) : "") << ": "
-                << e.what() << '\n';
-      // An error of one rank alone must not leave the others waiting at a barrier.
-      if (mpi && mpi->size() > 1) mpi->abort(3);
-      code = 3;
+      if (!mpi || mpi->size() == 1) throw;
+      // An error of one rank alone must not leave the others waiting at a barrier: this rank
+      // says it and ends them all (MPI_Abort does not return to main's report).
+      std::cerr << "clod calibrate: internal error on rank " << mpi->rank() << ": " << e.what()
+                << std::endl;
+      mpi->abort(kExitInternal);
     }
-    if (code != 0) throw CLI::RuntimeError(code);
   });
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "analysis/bulk_density.hpp"
@@ -111,9 +112,9 @@ void register_density_command(CLI::App& app) {
   cmd->callback([a] {
     try {
       run_density(*a);
-    } catch (const std::exception& e) {
-      std::cerr << "clod density: error: " << e.what() << '\n';
-      throw CLI::RuntimeError(2);
+    } catch (const std::invalid_argument& e) {
+      // measure_bulk_density's preconditions: here they are about the bed the user gave.
+      throw InputError(a->path + ": " + e.what());
     }
   });
 }

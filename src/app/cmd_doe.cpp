@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -332,7 +333,11 @@ void run_design(const DesignArgs& args) {
   std::vector<std::string> names;
   int k = 0;
   if (all_digits(args.factors)) {
-    k = std::stoi(args.factors);
+    // from_chars, not std::stoi: 99999999999 factors is an error to name, not "stoi".
+    const char* end = args.factors.data() + args.factors.size();
+    if (std::from_chars(args.factors.data(), end, k).ec != std::errc() || k > 1000) {
+      throw Error("--factors " + args.factors + ": at most 1000 factors");
+    }
   } else {
     names = split_list(args.factors);
     k = static_cast<int>(names.size());
@@ -414,19 +419,6 @@ void run_design(const DesignArgs& args) {
   std::cout << "wrote " << d.runs() << " runs (" << summary << ") to " << args.out << '\n';
 }
 
-template <class F>
-void guarded(const char* command, F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    std::cerr << "clod doe " << command << ": error: " << e.what() << '\n';
-    throw CLI::RuntimeError(1);
-  } catch (const std::exception& e) {
-    std::cerr << "clod doe " << command << ": error: " << e.what() << '\n';
-    throw CLI::RuntimeError(1);
-  }
-}
-
 }  // namespace
 
 namespace clod {
@@ -476,7 +468,7 @@ void register_doe_command(CLI::App& app) {
                           "(default: from <factor>_actual columns)");
   analyze_cmd->add_flag("--json", a->json, "Print one JSON object");
   analyze_cmd->add_flag("--csv", a->csv, "Print the ANOVA table as CSV");
-  analyze_cmd->callback([a] { guarded("analyze", [&] { run_analyze(*a); }); });
+  analyze_cmd->callback([a] { run_analyze(*a); });
 
   auto d = std::make_shared<DesignArgs>();
   CLI::App* design_cmd = doe->add_subcommand("design", "Write a design table as CSV");
@@ -495,7 +487,7 @@ void register_doe_command(CLI::App& app) {
   design_cmd->add_option("--levels", d->levels,
                          "Actual levels: name:low:high or name@centre:step, comma separated");
   design_cmd->add_option("--out", d->out, "Output CSV file ('-' for stdout)")->required();
-  design_cmd->callback([d] { guarded("design", [&] { run_design(*d); }); });
+  design_cmd->callback([d] { run_design(*d); });
 }
 
 }  // namespace clod

@@ -14,8 +14,8 @@
 
 namespace clod {
 
-// Adds the `doe` subcommand (with `analyze` and `design`) to `app`. Errors are
-// printed to stderr and end the command with CLI::RuntimeError(1).
+// Adds the `doe` subcommand (with `analyze` and `design`) to `app`. A bad table or option
+// is a doe::Error, an InputError (exit 2).
 void register_doe_command(CLI::App& app);
 
 }  // namespace clod

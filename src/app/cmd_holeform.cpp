@@ -7,6 +7,7 @@
 #include "app/cmd_holeform.hpp"
 
 #include <omp.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,7 @@
 #include "analysis/bulk_density.hpp"
 #include "analysis/hole_metrics.hpp"
 #include "app/cmd_report.hpp"
+#include "core/error.hpp"
 #include "geometry/stl.hpp"
 #include "holeform/bed_scene.hpp"
 #include "holeform/experiment.hpp"
@@ -76,8 +78,14 @@ void run_clod(const std::string& scene, const fs::path& out, int threads, const 
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (status != 0) {
-    throw std::runtime_error("clod run " + scene + " failed (exit " + std::to_string(status) +
-                             "); see " + log.string() + ":\n" + read_text(log));
+    // The pass ends the way its run did: a failed result, a bad scene, a fault.
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : kExitInternal;
+    const std::string message = "clod run " + scene + " failed (exit " + std::to_string(code) +
+                                "); see " + log.string() + ":\n" + read_text(log);
+    if (code == kExitResultFailed) throw ResultError(message);
+    if (code == kExitBadInput) throw InputError(message);
+    if (code == kExitRefused) throw RefusedError(message);
+    throw InternalError(message);
   }
   std::printf("  done in %.0f s (%s)\n", seconds, out.c_str());
   std::fflush(stdout);
@@ -103,7 +111,7 @@ std::vector<BedParticle> to_bed(const std::vector<CsvParticle>& rows) {
   return bed;
 }
 
-int run_holeform(const HoleformArgs& a) {
+void run_holeform(const HoleformArgs& a) {
   const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
   std::vector<const HoleformDevice*> devices;
   for (const HoleformDevice& d : x.devices)
@@ -267,7 +275,6 @@ int run_holeform(const HoleformArgs& a) {
     write_holeform_report(out.string());
     std::printf("report: %s\n", (out / "report.md").c_str());
   }
-  return 0;
 }
 
 }  // namespace
@@ -288,12 +295,9 @@ void register_holeform_command(CLI::App& app) {
   c->callback([a] {
     try {
       run_holeform(*a);
-    } catch (const SceneError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      throw CLI::RuntimeError(2);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      throw CLI::RuntimeError(3);
+    } catch (const std::invalid_argument& e) {
+      // The bed and layout measures name what they lack; here it comes from the experiment.
+      throw InputError(a->experiment + ": " + e.what());
     }
   });
 }

@@ -32,13 +32,8 @@ void register_report_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("report", "Figures and report of a clod holeform folder");
   c->add_option("dir", *dir, "Output folder of clod holeform")->required();
   c->callback([dir] {
-    try {
-      write_holeform_report(*dir);
-      std::printf("report: %s/report.md (and report.html, figures/)\n", dir->c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      throw CLI::RuntimeError(2);
-    }
+    write_holeform_report(*dir);
+    std::printf("report: %s/report.md (and report.html, figures/)\n", dir->c_str());
   });
 }
 

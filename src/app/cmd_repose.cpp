@@ -256,14 +256,7 @@ void register_repose_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_flag("--json", a->json, "Print one JSON object (mean_angle, angles, spread, ...)");
   cmd->add_option("--plot", a->plot, "Write a PNG of the profiles and their fitted lines");
-  cmd->callback([a] {
-    try {
-      run_repose(*a);
-    } catch (const std::exception& e) {
-      std::cerr << "clod repose: error: " << e.what() << '\n';
-      throw CLI::RuntimeError(1);
-    }
-  });
+  cmd->callback([a] { run_repose(*a); });
 }
 
 }  // namespace clod

@@ -8,7 +8,7 @@
 
 namespace clod {
 
-/// Adds `repose`. Errors are printed to stderr and end the command with CLI::RuntimeError(1).
+/// Adds `repose`. A folder or file that holds no measurable pile is an InputError (exit 2).
 void register_repose_command(CLI::App& app);
 
 }  // namespace clod

@@ -104,7 +104,7 @@ std::string physics_digest(const std::string& resolved) {
   return "fnv1a64:" + fnv1a_digest(out.c_str());
 }
 
-int run_scene(const RunOptions& o) {
+void run_scene(const RunOptions& o) {
   const SceneSpec scene = load_scene(o.scene, o.sets);
   BuiltScene built = build_scene(scene);
   check_output_folder(o.out, o.overwrite);
@@ -316,19 +316,25 @@ int run_scene(const RunOptions& o) {
   std::printf("  output: %s/ (%zu frames: %s%srun.json, checkpoint/final.ckpt)\n", o.out.c_str(),
               writer.frames(), scene.output.particles_csv ? "particles.csv, " : "",
               scene.output.vtk ? "particles.pvd + particles/*.vtu, " : "");
-  return 0;
 }
 
-int report_errors(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 3;
+// clod validate: the checks of clod run, without running.
+void validate_scene(const std::string& path, const std::vector<std::string>& sets) {
+  const SceneSpec scene = load_scene(path, sets);
+  BuiltScene built = build_scene(scene);
+  built.simulation->initialize();
+  const long long steps = planned_steps(scene, built);
+  if (steps < 1) {
+    throw SceneError(scene.file + ": simulation.end_time: the run would have no step (end_time " +
+                     std::to_string(built.end_time) + " s, time step " +
+                     std::to_string(built.time_step) + " s); raise end_time");
   }
+  std::printf(
+      "%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
+      "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
+      scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
+      scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
+      built.rayleigh_time, steps);
 }
 
 }  // namespace
@@ -349,10 +355,7 @@ void register_run_command(CLI::App& app) {
                 "With --restart: continue even if the scene differs from the checkpoint's in "
                 "more than end_time and output");
   run->add_flag("--quiet,-q", options->quiet, "No progress output");
-  run->callback([options] {
-    const int code = report_errors([&] { return run_scene(*options); });
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  run->callback([options] { run_scene(*options); });
 }
 
 void register_validate_command(CLI::App& app) {
@@ -361,28 +364,7 @@ void register_validate_command(CLI::App& app) {
   CLI::App* validate = app.add_subcommand("validate", "Check a scene file without running it");
   validate->add_option("scene", *scene_path, "Scene file (YAML)")->required();
   validate->add_option("--set", *sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
-  validate->callback([scene_path, sets] {
-    const int code = report_errors([&] {
-      const SceneSpec scene = load_scene(*scene_path, *sets);
-      BuiltScene built = build_scene(scene);
-      built.simulation->initialize();
-      const long long steps = planned_steps(scene, built);
-      if (steps < 1) {
-        throw SceneError(scene.file +
-                         ": simulation.end_time: the run would have no step (end_time " +
-                         std::to_string(built.end_time) + " s, time step " +
-                         std::to_string(built.time_step) + " s); raise end_time");
-      }
-      std::printf(
-          "%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
-          "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
-          scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
-          scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
-          built.rayleigh_time, steps);
-      return 0;
-    });
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  validate->callback([scene_path, sets] { validate_scene(*scene_path, *sets); });
 }
 
 }  // namespace clod

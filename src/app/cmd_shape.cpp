@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/error.hpp"
 #include "geometry/immersion.hpp"
 #include "geometry/punch_spec.hpp"
 #include "geometry/shapes.hpp"
@@ -194,7 +195,7 @@ Generated generate(const ShapeOptions& o) {
   return g;
 }
 
-int run_shape(const ShapeOptions& o) {
+void run_shape(const ShapeOptions& o) {
   const std::vector<std::string>& allowed = kind_parameters().at(o.kind);
   for (const auto& [name, option] : o.given) {
     if (option->count() == 0) continue;
@@ -218,14 +219,14 @@ int run_shape(const ShapeOptions& o) {
       throw std::invalid_argument("--immersion depths must be finite and > 0 (m)");
   std::error_code ec;
   if (std::filesystem::exists(o.out, ec) && !o.overwrite)
-    throw std::invalid_argument(o.out + " already exists; pass --overwrite to replace it");
+    throw RefusedError(o.out + " already exists; pass --overwrite to replace it");
 
   const Generated g = generate(o);
   const MeshCheck check =
       g.open_surface ? check_oriented_surface(g.mesh) : check_closed_and_oriented(g.mesh);
   if (!check.ok)
-    throw std::runtime_error("the generated " + o.kind + " mesh is invalid (" + check.message +
-                             "); please report this with the parameters used");
+    throw InternalError("the generated " + o.kind + " mesh is invalid (" + check.message +
+                        "); please report this with the parameters used");
 
   StlWriteOptions write;
   write.format = o.ascii ? StlFormat::ascii : StlFormat::binary;
@@ -260,7 +261,6 @@ int run_shape(const ShapeOptions& o) {
   }
   std::printf("  wrote %s (%s STL%s)\n", o.out.c_str(), o.ascii ? "ASCII" : "binary",
               o.scale == 1.0 ? ", metres" : (", coordinates x " + std::to_string(o.scale)).c_str());
-  return 0;
 }
 
 }  // namespace
@@ -316,20 +316,12 @@ void register_shape_command(CLI::App& app) {
           ->expected(1, 2);
   cmd->footer(defaults_text());
   cmd->callback([o] {
-    int code = 0;
     try {
-      code = run_shape(*o);
+      run_shape(*o);
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      code = 2;
-    } catch (const StlError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      code = 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      code = 3;
+      // The shape generators name the parameter; here it is an option the user gave.
+      throw InputError(e.what());
     }
-    if (code != 0) throw CLI::RuntimeError(code);
   });
 }
 

@@ -216,10 +216,8 @@ std::string read_text(const std::string& path, const std::string& what) {
   return s.str();
 }
 
-}  // namespace
-
-CalibrationConfig parse_calibration(const std::string& text, const std::string& file,
-                                    std::optional<double> scale) {
+CalibrationConfig read_calibration(const std::string& text, const std::string& file,
+                                   std::optional<double> scale) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -317,6 +315,17 @@ CalibrationConfig parse_calibration(const std::string& text, const std::string& 
   parse_target(top.child("target"), c);
   parse_measure(section("measure"), c);
   return c;
+}
+
+}  // namespace
+
+CalibrationConfig parse_calibration(const std::string& text, const std::string& file,
+                                    std::optional<double> scale) {
+  try {
+    return read_calibration(text, file, scale);
+  } catch (const YAML::Exception& e) {
+    throw_yaml_error(e, file);
+  }
 }
 
 CalibrationConfig load_calibration(const std::string& path, std::optional<double> scale) {

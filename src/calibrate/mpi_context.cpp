@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
+
 #ifdef CLOD_HAVE_MPI
 // The C API only: OpenMPI's mpi.h would otherwise pull in its deprecated C++ bindings, which
 // live in a library (libmpi_cxx) this code does not link.
@@ -33,10 +35,10 @@ MpiContext::MpiContext() {
   local_size_ = std::max(1, env_int("OMPI_COMM_WORLD_LOCAL_SIZE", 1));
 #else
   if (world > 1) {
-    throw std::runtime_error("started by mpirun with " + std::to_string(world) +
-                             " ranks, but this clod was built without MPI; install "
-                             "libopenmpi-dev (scripts/setup) and rebuild, or run it without "
-                             "mpirun");
+    throw InputError("started by mpirun with " + std::to_string(world) +
+                     " ranks, but this clod was built without MPI; install "
+                     "libopenmpi-dev (scripts/setup) and rebuild, or run it without "
+                     "mpirun");
   }
 #endif
 }

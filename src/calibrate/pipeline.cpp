@@ -11,6 +11,7 @@
 #include "calibrate/plan.hpp"
 #include "calibrate/scene_keys.hpp"
 #include "calibrate/stage_analysis.hpp"
+#include "doe/error.hpp"
 #include "doe/report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/scene_error.hpp"
@@ -53,19 +54,20 @@ json check_folder(const CalibrationConfig& c, const fs::path& out) {
   if (recorded.is_object()) {
     const auto diff = json_differences(recorded.value("screening", json()), screening_inputs(c));
     if (!diff.empty()) {
-      throw SceneError(c.file + ": " + out.string() +
-                       " holds a calibration started with other inputs, which change its "
-                       "screening runs:" +
-                       bullet_list(diff) + "\nuse another --out, or delete " + out.string() +
-                       " to start over");
+      throw RefusedError(c.file + ": " + out.string() +
+                         " holds a calibration started with other inputs, which change its "
+                         "screening runs:" +
+                         bullet_list(diff) + "\nuse another --out, or delete " + out.string() +
+                         " to start over");
     }
   } else if (fs::exists(plan_file)) {
-    throw SceneError(plan_file.string() + ": damaged (not JSON); delete " + out.string() +
-                     " to start over");
+    throw RefusedError(plan_file.string() + ": damaged (not JSON); delete " + out.string() +
+                       " to start over");
   } else if (fs::exists(out) && !fs::is_empty(out)) {
-    throw SceneError(out.string() +
-                     ": holds files but no calibration (plan.json); give a new or empty folder as "
-                     "--out");
+    throw RefusedError(
+        out.string() +
+        ": holds files but no calibration (plan.json); give a new or empty folder as "
+        "--out");
   }
   return recorded;
 }
@@ -161,11 +163,11 @@ void Stages::surface(CalibrationState& s, json& recorded) {
   if (recorded.contains("rsm") && any_record(dir)) {
     const auto diff = json_differences(recorded["rsm"], inputs);
     if (!diff.empty()) {
-      throw SceneError(c_.file + ": the response-surface runs in " + dir.string() +
-                       " were planned differently (they follow from the screening responses and "
-                       "the selection rules):" +
-                       bullet_list(diff) + "\ndelete " + dir.string() +
-                       " to run the new response surface, or use another --out");
+      throw RefusedError(c_.file + ": the response-surface runs in " + dir.string() +
+                         " were planned differently (they follow from the screening responses and "
+                         "the selection rules):" +
+                         bullet_list(diff) + "\ndelete " + dir.string() +
+                         " to run the new response surface, or use another --out");
     }
   }
   mpi_.barrier();
@@ -230,7 +232,12 @@ CalibrationState Stages::run() {
     screening(s);
     surface(s, recorded);
     confirmation(s);
-  } catch (const SceneError&) {
+  } catch (const RefusedError&) {
+    throw;
+  } catch (const doe::Error& e) {  // the analysis of the measured points failed: a result
+    s.stopped = e.what();
+    say0("calibration stopped: " + s.stopped);
+  } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
     s.stopped = e.what();

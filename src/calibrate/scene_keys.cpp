@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,7 +36,9 @@ std::string missing_path(const YAML::Node& root, const std::string& path) {
       if (!is_index(part)) {
         return where + " is a list; index its entries by number, e.g. " + here + ".0";
       }
-      const std::size_t i = std::stoul(part);
+      // from_chars, not std::stoul, which throws its own name for 99999999999999999999.
+      std::size_t i = SIZE_MAX;
+      std::from_chars(part.data(), part.data() + part.size(), i);
       if (i >= node.size()) {
         return where + " has " + std::to_string(node.size()) + " entries (0 to " +
                std::to_string(node.size() - 1) + "), not " + part;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "calibrate/scene_keys.hpp"
+#include "core/error.hpp"
 #include "doe/anova.hpp"
 #include "doe/error.hpp"
 #include "doe/regression.hpp"
@@ -83,11 +84,10 @@ ScreeningResult analyze_screening_stage(const StagePlan& plan,
   const int d = static_cast<int>(plan.dummies.size());
   const int n = static_cast<int>(out.rows.size());
   if (n < k + 2) {
-    throw std::runtime_error("only " + std::to_string(n) + " of " + std::to_string(records.size()) +
-                             " screening points succeeded (failed: " + failed_list(records) +
-                             "); the main effects of " + std::to_string(k) +
-                             " factors need at least " + std::to_string(k + 2) +
-                             " (see each point's point.json and run.log)");
+    throw ResultError("only " + std::to_string(n) + " of " + std::to_string(records.size()) +
+                      " screening points succeeded (failed: " + failed_list(records) +
+                      "); the main effects of " + std::to_string(k) + " factors need at least " +
+                      std::to_string(k + 2) + " (see each point's point.json and run.log)");
   }
   const Eigen::MatrixXd x = take_rows(plan.design.coded, out.rows, 0, k);
   const Eigen::MatrixXd xd = take_rows(plan.design.coded, out.rows, k, d);
@@ -217,9 +217,9 @@ SurfaceResult analyze_surface_stage(const CalibrationConfig& c, const StagePlan&
     break;
   }
   if (!fitted) {
-    throw std::runtime_error("only " + std::to_string(n) + " of " + std::to_string(records.size()) +
-                             " response-surface points succeeded (failed: " + failed_list(records) +
-                             "): too few for any model of " + std::to_string(k) + " factors");
+    throw ResultError("only " + std::to_string(n) + " of " + std::to_string(records.size()) +
+                      " response-surface points succeeded (failed: " + failed_list(records) +
+                      "): too few for any model of " + std::to_string(k) + " factors");
   }
   const doe::Analysis& model = out.final_model();
   const double extreme = surface_extreme(c, k);

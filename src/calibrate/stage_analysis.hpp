@@ -30,7 +30,7 @@ struct ScreeningResult {
   double p_value(const std::string& factor) const;  ///< 1 when undefined
 };
 
-/// Throws std::runtime_error when too few points succeeded for any estimate.
+/// Throws ResultError when too few points succeeded for any estimate.
 ScreeningResult analyze_screening_stage(const StagePlan& plan,
                                         const std::vector<PointRecord>& records);
 

@@ -8,11 +8,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
+
 namespace clod::doe {
 
-class Error : public std::runtime_error {
+/// An InputError (exit 2): the table, the design or an option is wrong.
+class Error : public InputError {
  public:
-  explicit Error(const std::string& what) : std::runtime_error(what) {}
+  explicit Error(const std::string& what) : InputError(what) {}
 };
 
 }  // namespace clod::doe

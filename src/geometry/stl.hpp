@@ -18,15 +18,17 @@
 #include <string>
 #include <string_view>
 
+#include "core/error.hpp"
 #include "geometry/triangle_mesh.hpp"
 
 namespace clod {
 
 /// A file that cannot be read or written; the message names the file, the line (ASCII) or
 /// byte offset (binary) and what to do.
-class StlError : public std::runtime_error {
+/// An InputError (exit 2).
+class StlError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct StlReadOptions {

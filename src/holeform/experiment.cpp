@@ -98,8 +98,7 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
   }
   HoleformDevice device;
   if (d.has("stl")) {
-    for (const auto& entry : d.node()) {
-      const std::string key = entry.first.as<std::string>();
+    for (const auto& [key, value] : d.entries()) {
       if (key != "name" && key != "stl" && key != "scale" && key != "study") {
         d.fail(key.c_str(),
                "an STL device takes only name, stl, scale and study; its shape is the file's");
@@ -119,8 +118,7 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
                  "stl: FILE.stl");
     }
     device = generated_device(name, *kind, seeder);
-    for (const auto& entry : d.node()) {
-      const std::string key = entry.first.as<std::string>();
+    for (const auto& [key, value] : d.entries()) {
       if (key == "name" || key == "kind" || key == "study") continue;
       try {
         set_punch_parameter(*device.punch, key, punch_value(d, key.c_str()));
@@ -159,8 +157,10 @@ const HoleformDevice& find_device(const HoleformExperiment& x, const std::string
   throw SceneError(where + ": unknown device '" + name + "'; " + x.file + " has:" + names);
 }
 
-HoleformExperiment load_holeform_experiment(const std::string& path,
-                                            const std::vector<std::string>& overrides) {
+namespace {
+
+HoleformExperiment read_experiment(const std::string& path,
+                                   const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the experiment file (check the path)");
   std::stringstream text;
@@ -228,6 +228,17 @@ HoleformExperiment load_holeform_experiment(const std::string& path,
   }
   x.threads = static_cast<int>(top.integer("threads", 0));
   return x;
+}
+
+}  // namespace
+
+HoleformExperiment load_holeform_experiment(const std::string& path,
+                                            const std::vector<std::string>& overrides) {
+  try {
+    return read_experiment(path, overrides);
+  } catch (const YAML::Exception& e) {
+    throw_yaml_error(e, path);
+  }
 }
 
 }  // namespace clod

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
+
 namespace clod {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
@@ -16,17 +18,26 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out)
-      throw std::runtime_error(path.string() +
-                               ": cannot create the file (permissions? disk full?)");
+      throw InputError(path.string() +
+                       ": cannot create the file; check that its folder exists and is writable");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error(path.string() + ": write failed (disk full?)");
+      throw InternalError(path.string() + ": write failed (disk full?)");
     }
   }
   std::filesystem::rename(temporary, path);
+}
+
+void create_folder(const std::filesystem::path& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw InputError(dir.string() + ": cannot create the folder (" + ec.message() +
+                     "); give another " + option);
+  }
 }
 
 std::string fnv1a_digest(std::string_view text) {

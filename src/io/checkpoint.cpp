@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "version.hpp"
 
@@ -51,7 +52,8 @@ class Reader {
   template <class T>
   std::vector<T> vector() {
     const auto n = value<std::uint64_t>();
-    need(n * sizeof(T));
+    // n comes from the file: n * sizeof(T) must not wrap around before it is checked.
+    if (n > (bytes_.size() - at_) / sizeof(T)) need(bytes_.size() - at_ + 1);
     std::vector<T> v(n);
     if (n > 0) std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));  // data() may be null
     at_ += n * sizeof(T);
@@ -68,9 +70,9 @@ class Reader {
 
  private:
   void need(std::uint64_t n) const {
-    if (at_ + n > bytes_.size()) {
-      throw std::runtime_error(path_ + ": checkpoint is truncated at byte " + std::to_string(at_) +
-                               "; use an earlier checkpoint");
+    if (n > bytes_.size() - at_) {
+      throw InputError(path_ + ": checkpoint is truncated at byte " + std::to_string(at_) +
+                       "; use an earlier checkpoint");
     }
   }
   std::string bytes_;
@@ -130,45 +132,44 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const s
 
 LoadedCheckpoint read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the checkpoint (check the path)");
+  if (!in) throw InputError(path + ": cannot open the checkpoint (check the path)");
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string bytes = buffer.str();
   constexpr std::size_t kDigest = 16;  // hex digits of the FNV-1a 64 payload digest
   if (bytes.size() < sizeof kMagic + kDigest ||
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
-    throw std::runtime_error(path + ": not a Clod checkpoint");
+    throw InputError(path + ": not a Clod checkpoint");
   }
   // The format first: a file from another format has another layout (format 2 had no digest),
   // and calling it damaged would send the user looking for a fault that is not there.
   std::uint32_t format = 0;
   std::memcpy(&format, bytes.data() + sizeof kMagic, sizeof format);
   if (format != kCheckpointFormat) {
-    throw std::runtime_error(path + ": checkpoint in format " + std::to_string(format) +
-                             "; this is Clod " + kVersion + ", which reads format " +
-                             std::to_string(kCheckpointFormat) +
-                             " only: restart it with the Clod that wrote it, or start the run "
-                             "again");
+    throw InputError(path + ": checkpoint in format " + std::to_string(format) + "; this is Clod " +
+                     kVersion + ", which reads format " + std::to_string(kCheckpointFormat) +
+                     " only: restart it with the Clod that wrote it, or start the run "
+                     "again");
   }
   const std::string stored = bytes.substr(bytes.size() - kDigest);
   bytes.resize(bytes.size() - kDigest);
   if (fnv1a_digest(bytes) != stored) {
-    throw std::runtime_error(path +
-                             ": checkpoint is damaged (its checksum does not match its "
-                             "contents); use an earlier checkpoint or start the run again");
+    throw InputError(path +
+                     ": checkpoint is damaged (its checksum does not match its "
+                     "contents); use an earlier checkpoint or start the run again");
   }
   Reader r(std::move(bytes), path);
   for (char c : kMagic) {
-    if (r.value<char>() != c) throw std::runtime_error(path + ": not a Clod checkpoint");
+    if (r.value<char>() != c) throw InputError(path + ": not a Clod checkpoint");
   }
   r.value<std::uint32_t>();  // the format, checked above
   LoadedCheckpoint out;
   out.clod_version = r.text();
   if (out.clod_version != kVersion) {
-    throw std::runtime_error(path + ": checkpoint written by Clod " + out.clod_version +
-                             " (format " + std::to_string(format) + "); this is Clod " + kVersion +
-                             " (format " + std::to_string(kCheckpointFormat) +
-                             "): restart it with that version, or start the run again");
+    throw InputError(path + ": checkpoint written by Clod " + out.clod_version + " (format " +
+                     std::to_string(format) + "); this is Clod " + kVersion + " (format " +
+                     std::to_string(kCheckpointFormat) +
+                     "): restart it with that version, or start the run again");
   }
   out.scene_digest = r.text();
   out.physics_digest = r.text();
@@ -208,16 +209,14 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   s.mesh_contacts.slot_base = r.vector<std::int32_t>();
   s.mesh_contacts.slots = r.vector<MeshContactSlot>();
   s.mesh_contacts.world_at_build = r.vector<Vec3>();
-  if (!r.done()) throw std::runtime_error(path + ": unexpected data after the checkpoint's end");
+  if (!r.done()) throw InputError(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
   for (std::size_t size : {p.velocity.size(), p.radius.size(), p.id.size(),
                            p.rolling_resistance.size(), s.reference_position.size()}) {
-    if (size != n)
-      throw std::runtime_error(path + ": inconsistent particle arrays; the file is damaged");
+    if (size != n) throw InputError(path + ": inconsistent particle arrays; the file is damaged");
   }
   if (s.neighbors.offsets.size() != n + 1) {
-    throw std::runtime_error(path +
-                             ": neighbour list does not match the particles; the file is damaged");
+    throw InputError(path + ": neighbour list does not match the particles; the file is damaged");
   }
   return out;
 }

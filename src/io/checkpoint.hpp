@@ -24,7 +24,7 @@ struct LoadedCheckpoint {
   std::string physics_digest;
 };
 
-/// Reads a checkpoint; throws std::runtime_error naming the file and the problem.
+/// Reads a checkpoint; throws InputError naming the file and the problem.
 LoadedCheckpoint read_checkpoint(const std::string& path);
 
 }  // namespace clod

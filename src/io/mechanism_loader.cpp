@@ -20,9 +20,8 @@ MechanismSpec parse_mechanism(const YamlReader& r, const std::string& scene_dir,
 
   const YamlReader bodies = r.child("bodies");
   bodies.expect_map();
-  for (const auto& entry : bodies.node()) {
-    const std::string mesh = entry.first.as<std::string>();
-    const std::string body = entry.second.as<std::string>();
+  for (const auto& [mesh, body_entry] : bodies.entries()) {
+    const std::string body = body_entry.as_text();
     const MeshSpec* found = nullptr;
     std::string names;
     for (const MeshSpec& m : meshes) {

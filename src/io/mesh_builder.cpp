@@ -3,6 +3,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "geometry/punch_spec.hpp"
 #include "geometry/shapes.hpp"
@@ -128,9 +129,9 @@ TriangleMesh build_mesh(const MeshSpec& spec) {
     } else {
       mesh = generated(spec, open_surface);
     }
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::exception& e) {
+  } catch (const StlError& e) {  // names the file, not the scene entry
+    throw SceneError(spec.where + ": " + e.what());
+  } catch (const std::invalid_argument& e) {  // a shape generator names the parameter
     throw SceneError(spec.where + ": " + e.what());
   }
   if (spec.rotate_angle != 0.0)

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <string_view>
@@ -38,6 +39,10 @@ void append_number(std::string& out, double value) {
 }  // namespace
 
 std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw SceneError(path + ": is a folder, not a particle CSV file");
+  }
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the particle CSV file");
   std::string line;
@@ -85,9 +90,21 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
       }
       return v;
     };
+    // A whole number within [low, high]: casting 1e300 or 2.5 to an integer would be undefined
+    // or silently wrong.
+    auto whole = [&](std::size_t c, double fallback, double low, double high) {
+      const double v = number(c, fallback);
+      if (!(v >= low && v <= high) || v != std::floor(v)) {
+        throw SceneError(path + ":" + std::to_string(line_number) + ": column '" + kColumns[c] +
+                         "': expected a whole number from " + std::to_string(std::llround(low)) +
+                         " to " + std::to_string(std::llround(high)) + ", got '" +
+                         std::string(fields[static_cast<std::size_t>(column[c])]) + "'");
+      }
+      return v;
+    };
     CsvParticle p;
     p.time = number(0, 0.0);
-    p.id = static_cast<std::int64_t>(number(1, static_cast<double>(rows.size())));
+    p.id = static_cast<std::int64_t>(whole(1, static_cast<double>(rows.size()), -9e15, 9e15));
     p.position = {number(2, 0), number(3, 0), number(4, 0)};
     p.velocity = {number(5, 0), number(6, 0), number(7, 0)};
     p.angular_velocity = {number(8, 0), number(9, 0), number(10, 0)};
@@ -98,7 +115,7 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
                        ": column 'radius': must be positive");
     }
     p.material = std::string(fields[static_cast<std::size_t>(column[15])]);
-    p.tag = static_cast<int>(number(16, 0));
+    p.tag = static_cast<int>(whole(16, 0, -2147483648.0, 2147483647.0));
     if (p.time > last_time) {
       rows.clear();  // a later frame starts: keep only the last time
       last_time = p.time;

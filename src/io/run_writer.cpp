@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 #include "io/atomic_file.hpp"
 #include "io/particle_csv.hpp"
 
@@ -10,9 +12,9 @@ namespace clod {
 
 void check_output_folder(const std::filesystem::path& dir, bool overwrite) {
   if (!overwrite && std::filesystem::exists(dir / "run.json")) {
-    throw std::runtime_error(dir.string() +
-                             ": holds an earlier run (run.json); choose another --out "
-                             "or pass --overwrite to replace it");
+    throw RefusedError(dir.string() +
+                       ": holds an earlier run (run.json); choose another --out "
+                       "or pass --overwrite to replace it");
   }
 }
 
@@ -21,7 +23,7 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
                      bool overwrite)
     : dir_(std::move(dir)), options_(options), material_names_(std::move(material_names)) {
   check_output_folder(dir_, overwrite);
-  std::filesystem::create_directories(dir_);
+  create_folder(dir_, "--out");
   if (overwrite) {
     for (const char* stale : {"particles.csv", "particles.pvd", "run.json", "forces.csv",
                               "section.csv", "mechanism.csv"}) {
@@ -33,10 +35,12 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
   write_file_atomically(dir_ / "scene.yaml", resolved_scene + "\n");
   if (options_.particles_csv) {
     csv_.open(dir_ / "particles.csv", std::ios::binary | std::ios::trunc);
-    if (!csv_) throw std::runtime_error((dir_ / "particles.csv").string() + ": cannot create");
+    if (!csv_)
+      throw InputError((dir_ / "particles.csv").string() +
+                       ": cannot create; choose a writable --out");
     csv_ << kParticleCsvHeader << '\n';
   }
-  if (options_.vtk) std::filesystem::create_directories(dir_ / "particles");
+  if (options_.vtk) create_folder(dir_ / "particles", "--out");
 }
 
 void RunWriter::write_frame(const Simulation& simulation) {
@@ -46,7 +50,7 @@ void RunWriter::write_frame(const Simulation& simulation) {
     write_particle_csv_frame(csv_, simulation.time(), simulation.particles(), material_names_);
     csv_.flush();
     if (!csv_)
-      throw std::runtime_error((dir_ / "particles.csv").string() + ": write failed (disk full?)");
+      throw InternalError((dir_ / "particles.csv").string() + ": write failed (disk full?)");
   }
   if (options_.vtk) {
     char name[64];
@@ -68,7 +72,9 @@ void RunWriter::write_forces(const Simulation& simulation) {
   if (options_.forces_csv && !meshes.empty()) {
     if (!forces_.is_open()) {
       forces_.open(dir_ / "forces.csv", std::ios::binary | std::ios::trunc);
-      if (!forces_) throw std::runtime_error((dir_ / "forces.csv").string() + ": cannot create");
+      if (!forces_)
+        throw InputError((dir_ / "forces.csv").string() +
+                         ": cannot create; choose a writable --out");
       forces_ << "time,mesh,fx,fy,fz,tx,ty,tz\n";
       forces_.precision(10);
     }
@@ -86,14 +92,16 @@ void RunWriter::write_section(const Simulation& simulation) {
   if (!options_.section) return;
   if (!section_.is_open()) {
     section_.open(dir_ / "section.csv", std::ios::binary | std::ios::trunc);
-    if (!section_) throw std::runtime_error((dir_ / "section.csv").string() + ": cannot create");
+    if (!section_)
+      throw InputError((dir_ / "section.csv").string() +
+                       ": cannot create; choose a writable --out");
     section_ << kParticleCsvHeader << '\n';
   }
   write_particle_csv_frame(section_, simulation.time(), simulation.particles(), material_names_,
                            &options_.section_min, &options_.section_max);
   section_.flush();
   if (!section_)
-    throw std::runtime_error((dir_ / "section.csv").string() + ": write failed (disk full?)");
+    throw InternalError((dir_ / "section.csv").string() + ": write failed (disk full?)");
 }
 
 void RunWriter::write_run_json(const nlohmann::json& record) const {

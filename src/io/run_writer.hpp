@@ -48,7 +48,7 @@ class RunWriter {
   std::size_t frames_ = 0;
 };
 
-/// Throws std::runtime_error if `dir` holds an earlier run and `overwrite` is false.
+/// Throws RefusedError (exit 3) if `dir` holds an earlier run and `overwrite` is false.
 void check_output_folder(const std::filesystem::path& dir, bool overwrite);
 
 }  // namespace clod

@@ -5,15 +5,6 @@
 
 namespace clod {
 
-std::string located_message(const std::string& file, int line, const std::string& key,
-                            const std::string& message) {
-  std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + message;
-}
-
 namespace {
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -31,11 +22,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
-std::string closest_word(const std::string& word,
-                         const std::initializer_list<const char*>& candidates) {
+std::string closest_word(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const char* c : candidates) {
+  for (const std::string& c : candidates) {
     const std::size_t d = edit_distance(word, c);
     if (d < best_distance) {
       best_distance = d;
@@ -43,6 +33,11 @@ std::string closest_word(const std::string& word,
     }
   }
   return best;
+}
+
+std::string closest_word(const std::string& word,
+                         const std::initializer_list<const char*>& candidates) {
+  return closest_word(word, std::vector<std::string>(candidates.begin(), candidates.end()));
 }
 
 }  // namespace clod

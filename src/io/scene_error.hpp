@@ -1,21 +1,19 @@
 #pragma once
 // Errors in user input: always say where (file and line), what (the key) and how to fix it.
-#include <stdexcept>
+#include <initializer_list>
 #include <string>
+#include <vector>
+
+#include "core/error.hpp"
 
 namespace clod {
 
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// "file:line: key: message" (line omitted when unknown, i.e. <= 0).
-std::string located_message(const std::string& file, int line, const std::string& key,
-                            const std::string& message);
+/// The scene reader's name for InputError (exit 2): one type for every bad input.
+using SceneError = InputError;
 
 /// The candidate closest to `word` by edit distance, or "" if none is close.
 std::string closest_word(const std::string& word,
                          const std::initializer_list<const char*>& candidates);
+std::string closest_word(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace clod

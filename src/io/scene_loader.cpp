@@ -1,7 +1,13 @@
+#include <unistd.h>
+
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "io/mechanism_loader.hpp"
@@ -13,8 +19,40 @@ namespace clod {
 
 namespace {
 
+// About what one particle costs in a run: its state (~200 B), its share of the neighbour list
+// with contact histories (~8 pairs of ~100 B) and of the output buffers.
+constexpr double kBytesPerParticle = 1024.0;
+
+// A particle count must fit the machine's memory: count: 3000000000 is refused here, with its
+// key, instead of ending in std::bad_alloc (or a validate that never returns) later.
+void check_particle_count(const YamlReader& r, const char* key, long long count) {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  const double memory = pages > 0 && page > 0 ? static_cast<double>(pages) * page : 0.0;
+  const double needed = static_cast<double>(count) * kBytesPerParticle;
+  if (memory > 0.0 && needed > memory) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%lld particles need about %.0f GB (about 1 kB each) and this machine has "
+                  "%.0f GB; lower %s",
+                  count, needed / 1e9, memory / 1e9, key);
+    r.fail(key, text);
+  }
+}
+
 std::string where(const YamlReader& r) {
   return r.file() + ":" + std::to_string(r.line()) + ": " + r.path();
+}
+
+// A list index of a --set path ("particles.0.radius"), or nullopt when `part` is a key.
+// from_chars, not std::stoul: 99999999999999999999 is an index out of range, not "stoul".
+std::optional<std::size_t> list_index(const std::string& part) {
+  std::size_t i = 0;
+  const char* end = part.data() + part.size();
+  if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  if (std::from_chars(part.data(), end, i).ec != std::errc()) return SIZE_MAX;
+  return i;
 }
 
 void apply_override(YAML::Node root, const std::string& assignment, const std::string& file) {
@@ -24,42 +62,50 @@ void apply_override(YAML::Node root, const std::string& assignment, const std::s
                      "': expected KEY=VALUE, e.g. simulation.end_time=0.5");
   }
   const std::string key = assignment.substr(0, eq);
+  auto refuse = [&](const std::string& why) { throw InputError(file, 0, "--set " + key, why); };
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw SceneError(file + ": --set " + key + ": value is not valid YAML: " + e.msg);
+  } catch (const YAML::ParserException& e) {
+    refuse("the value is not valid YAML (" + e.msg + "); quote text, e.g. --set 'a.b=[1, 2]'");
   }
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
-  // Walk down by reassigning a handle: yaml-cpp nodes are references into the tree.
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
-    YAML::Node current = chain.back();
+  if (parts.empty() || key.back() == '.') parts.push_back("");
+  // Walk down by rebinding a handle (reset): assigning to it would change the tree. The last
+  // part is assigned through its parent's operator[], which writes into the tree.
+  YAML::Node node = root;
+  std::string here = "the scene";
+  for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string& p = parts[k];
-    const bool index = !p.empty() && p.find_first_not_of("0123456789") == std::string::npos;
-    if (index && current.IsSequence()) {
-      const std::size_t i = std::stoul(p);
-      if (i >= current.size()) {
-        throw SceneError(file + ": --set " + key + ": list has " + std::to_string(current.size()) +
-                         " entries");
+    const bool last = k + 1 == parts.size();
+    if (p.empty()) refuse("the key path has an empty part (two dots in a row?)");
+    if (node.IsSequence()) {
+      const std::optional<std::size_t> i = list_index(p);
+      if (!i) refuse(here + " is a list; index its entries by number, e.g. " + here + ".0");
+      if (node.size() == 0) refuse(here + " is an empty list; give its entries in the scene");
+      if (*i >= node.size()) {
+        refuse(here + " has " + std::to_string(node.size()) + " entries (0 to " +
+               std::to_string(node.size() - 1) + "), not " + p);
       }
-      chain.push_back(current[i]);
-    } else {
-      if (!current[p].IsDefined()) current[p] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(current[p]);
+      if (last) {
+        node[*i] = value;
+        return;
+      }
+      node.reset(node[*i]);
+    } else if (node.IsScalar()) {
+      refuse(here + " is a single value (" + node.Scalar() + "), so it has no '" + p + "'; set " +
+             here + " itself");
+    } else {  // a mapping, or nothing yet (it becomes a mapping)
+      if (last) {
+        node[p] = value;
+        return;
+      }
+      if (!node[p].IsDefined() || node[p].IsNull()) node[p] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[p]);
     }
-  }
-  YAML::Node parent = chain.back();
-  const std::string& last = parts.back();
-  const bool index = !last.empty() && last.find_first_not_of("0123456789") == std::string::npos;
-  if (index && parent.IsSequence()) {
-    const std::size_t i = std::stoul(last);
-    if (i >= parent.size()) throw SceneError(file + ": --set " + key + ": index out of range");
-    parent[i] = value;
-  } else {
-    parent[last] = value;
+    here = k == 0 ? p : here + "." + p;
   }
 }
 
@@ -271,6 +317,7 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
     }
     const long long count = r.integer("count", -1);
     if (count <= 0) r.fail("count", "a positive particle count is required");
+    check_particle_count(r, "count", count);
     p.count = static_cast<std::size_t>(count);
     p.material = r.text("material");
     p.size = parse_size(r);
@@ -352,6 +399,7 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
   const long long count = r.integer("count", 0);
   s.mass = r.non_negative("mass", 0.0);
   if ((count > 0) == (s.mass > 0.0)) r.fail("give either count (particles) or mass (kg)");
+  check_particle_count(r, "count", count);
   s.count = static_cast<std::size_t>(std::max(0LL, count));
   s.rate = r.non_negative("rate", 0.0);
   s.start_time = r.non_negative("start_time", 0.0);
@@ -474,15 +522,13 @@ MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& s
     const YamlReader shape = r.child("shape");
     shape.expect_map();
     m.shape = shape.text("kind");
-    for (const auto& entry : shape.node()) {
-      const std::string key = entry.first.as<std::string>();
+    for (const auto& [key, value] : shape.entries()) {
       if (key == "kind") continue;
-      const YamlReader value(entry.second, shape.path() + "." + key, r.file());
       // A scalar that is not a number is a word (a punch's mapping: equal); whether the shape
       // takes a word there is the mesh builder's to say.
       double number = 0.0;
-      if (entry.second.IsScalar() && !YAML::convert<double>::decode(entry.second, number)) {
-        m.shape_words.emplace_back(key, entry.second.Scalar());
+      if (value.is_scalar() && !YAML::convert<double>::decode(value.node(), number)) {
+        m.shape_words.emplace_back(key, value.node().Scalar());
       } else {
         m.shape_params.emplace_back(key, value.as_number());
       }
@@ -540,8 +586,10 @@ void apply_yaml_override(YAML::Node root, const std::string& assignment, const s
   apply_override(std::move(root), assignment, file);
 }
 
-SceneSpec parse_scene(const std::string& text, const std::string& file,
-                      const std::vector<std::string>& overrides) {
+namespace {
+
+SceneSpec read_scene(const std::string& text, const std::string& file,
+                     const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -567,9 +615,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
 
   const YamlReader materials = top.child("materials");
   materials.expect_map();
-  for (const auto& entry : materials.node()) {
-    const std::string name = entry.first.as<std::string>();
-    const YamlReader m(entry.second, "materials." + name, file);
+  for (const auto& [name, m] : materials.entries()) {
     m.allow_only({"density", "shear_modulus", "poisson"});
     Material material{name, m.positive("density"), m.positive("shear_modulus"),
                       m.number("poisson")};
@@ -591,8 +637,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     spec.line = r.line();
     const YamlReader names = r.child("materials");
     if (!names.is_sequence() || names.size() != 2) names.fail("expected two material names [a, b]");
-    spec.material_a = names.node()[0].as<std::string>();
-    spec.material_b = names.node()[1].as<std::string>();
+    spec.material_a = names.at(0).as_text();
+    spec.material_b = names.at(1).as_text();
     Interaction& v = spec.values;
     v.restitution = r.positive("restitution");
     if (v.restitution > 1.0) r.fail("restitution", "must lie in (0, 1]");
@@ -667,6 +713,17 @@ SceneSpec parse_scene(const std::string& text, const std::string& file,
     }
   }
   return scene;
+}
+
+}  // namespace
+
+SceneSpec parse_scene(const std::string& text, const std::string& file,
+                      const std::vector<std::string>& overrides) {
+  try {
+    return read_scene(text, file, overrides);
+  } catch (const YAML::Exception& e) {
+    throw_yaml_error(e, file);
+  }
 }
 
 SceneSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {

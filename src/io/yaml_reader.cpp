@@ -9,6 +9,17 @@
 
 namespace clod {
 
+void throw_yaml_error(const YAML::Exception& e, const std::string& file) {
+  std::string what = "this entry has the wrong form";
+  if (e.msg.find("conversion") != std::string::npos) {
+    what = "a list or mapping where a single value belongs (or the reverse)";
+  } else if (e.msg.find("operator[]") != std::string::npos) {
+    what = "a single value where a mapping (key: value) belongs";
+  }
+  throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                   what + "; compare it with the documented form (docs/scene.md)");
+}
+
 YamlReader::YamlReader(YAML::Node node, std::string path, const std::string& file)
     : node_(std::move(node)), path_(std::move(path)), file_(file) {}
 
@@ -21,8 +32,30 @@ std::string YamlReader::key_path(const char* key) const {
   return path_.empty() ? std::string(key) : path_ + "." + key;
 }
 
+std::string YamlReader::unique_key(const YAML::Node& key, std::vector<std::string>& seen) const {
+  std::string text = key_text(key);
+  // yaml-cpp keeps both entries of a repeated key and reads the first: the second, which a
+  // reader expects to win, would be ignored without a word.
+  if (std::find(seen.begin(), seen.end(), text) != seen.end()) {
+    const YAML::Mark at = key.Mark();
+    throw InputError(file_, at.line >= 0 ? at.line + 1 : line(), key_path(text.c_str()),
+                     "key given twice; keep one of the two entries");
+  }
+  seen.push_back(text);
+  return text;
+}
+
+std::string YamlReader::key_text(const YAML::Node& key) const {
+  if (!key.IsScalar()) {
+    const YAML::Mark mark = key.Mark();
+    throw InputError(file_, mark.line >= 0 ? mark.line + 1 : line(), path_,
+                     "a key must be a plain name, not a list or mapping");
+  }
+  return key.Scalar();
+}
+
 void YamlReader::fail(const std::string& message) const {
-  throw SceneError(located_message(file_, line(), path_, message));
+  throw InputError(file_, line(), path_, message);
 }
 
 void YamlReader::fail(const char* key, const std::string& message) const {
@@ -31,7 +64,7 @@ void YamlReader::fail(const char* key, const std::string& message) const {
     const YAML::Mark mark = node_[key].Mark();
     if (mark.line >= 0) where = mark.line + 1;
   }
-  throw SceneError(located_message(file_, where, key_path(key), message));
+  throw InputError(file_, where, key_path(key), message);
 }
 
 void YamlReader::expect_map() const {
@@ -46,16 +79,7 @@ void YamlReader::allow_only(std::initializer_list<const char*> allowed) const {
   expect_map();
   std::vector<std::string> seen;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
-    const YAML::Mark at = entry.first.Mark();
-    // yaml-cpp keeps both entries of a repeated key and reads the first: the second, which a
-    // reader expects to win, would be ignored without a word.
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-      throw SceneError(located_message(file_, at.line >= 0 ? at.line + 1 : line(),
-                                       key_path(key.c_str()),
-                                       "key given twice; keep one of the two entries"));
-    }
-    seen.push_back(key);
+    const std::string key = unique_key(entry.first, seen);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (known) continue;
@@ -68,8 +92,8 @@ void YamlReader::allow_only(std::initializer_list<const char*> allowed) const {
       for (const char* a : allowed) message += std::string(" ") + a;
     }
     const YAML::Mark mark = entry.first.Mark();
-    throw SceneError(located_message(file_, mark.line >= 0 ? mark.line + 1 : line(),
-                                     key_path(key.c_str()), message));
+    throw InputError(file_, mark.line >= 0 ? mark.line + 1 : line(), key_path(key.c_str()),
+                     message);
   }
 }
 
@@ -80,7 +104,27 @@ YamlReader YamlReader::child(const char* key) const {
 }
 
 YamlReader YamlReader::at(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) {
+    fail("expected a list with at least " + std::to_string(index + 1) + " entries");
+  }
   return YamlReader(node_[index], path_ + "[" + std::to_string(index) + "]", file_);
+}
+
+std::vector<std::pair<std::string, YamlReader>> YamlReader::entries() const {
+  expect_map();
+  std::vector<std::pair<std::string, YamlReader>> out;
+  std::vector<std::string> seen;
+  for (const auto& entry : node_) {
+    std::string key = unique_key(entry.first, seen);
+    YamlReader value(entry.second, key_path(key.c_str()), file_);
+    out.emplace_back(std::move(key), std::move(value));
+  }
+  return out;
+}
+
+std::string YamlReader::as_text() const {
+  if (!node_.IsScalar()) fail("expected a single value, not a list or mapping");
+  return node_.Scalar();
 }
 
 double YamlReader::as_number() const {

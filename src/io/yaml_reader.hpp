@@ -4,10 +4,17 @@
 
 #include <initializer_list>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "math/vec3.hpp"
 
 namespace clod {
+
+/// yaml-cpp's own exceptions, whose texts ("bad conversion", "operator[] call on a scalar") mean
+/// nothing to a user, as an InputError naming the file and line: for what the typed readers
+/// below did not catch.
+[[noreturn]] void throw_yaml_error(const YAML::Exception& e, const std::string& file);
 
 /// Applies one "dotted.path=yaml-value" override (list entries by index) to a document; the
 /// `--set` of every command. Throws SceneError naming `file`.
@@ -36,6 +43,8 @@ class YamlReader {
 
   YamlReader child(const char* key) const;  ///< required
   YamlReader at(std::size_t index) const;
+  /// The entries of this mapping in file order, keys checked to be plain names given once.
+  std::vector<std::pair<std::string, YamlReader>> entries() const;
 
   double number(const char* key) const;  ///< required
   double number(const char* key, double fallback) const;
@@ -48,13 +57,16 @@ class YamlReader {
   std::string text(const char* key, const std::string& fallback) const;
   Vec3 vec3(const char* key) const;  ///< required
   Vec3 vec3(const char* key, const Vec3& fallback) const;
-  double as_number() const;  ///< this node itself
+  double as_number() const;     ///< this node itself
+  std::string as_text() const;  ///< this node itself, a single value
 
   [[noreturn]] void fail(const std::string& message) const;
   [[noreturn]] void fail(const char* key, const std::string& message) const;
 
  private:
   std::string key_path(const char* key) const;
+  std::string key_text(const YAML::Node& key) const;
+  std::string unique_key(const YAML::Node& key, std::vector<std::string>& seen) const;
   YAML::Node node_;
   std::string path_;
   std::string file_;

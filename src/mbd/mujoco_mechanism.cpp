@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace clod {
 
 struct MujocoMechanism::Engine {
@@ -42,7 +44,7 @@ MujocoMechanism::MujocoMechanism(const std::string& mjcf_path, const Vec3& gravi
   char error[1024] = "";
   engine_->model = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof error);
   if (!engine_->model) {
-    throw std::runtime_error(mjcf_path + ": MuJoCo could not load the mechanism: " + error);
+    throw InputError(mjcf_path + ": MuJoCo could not load the mechanism: " + error);
   }
   mjModel* m = engine_->model;
   m->opt.gravity[0] = gravity.x;
@@ -52,8 +54,8 @@ MujocoMechanism::MujocoMechanism(const std::string& mjcf_path, const Vec3& gravi
   for (JointDrive& spec : drives) {
     const int j = joint(spec.joint);
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      throw std::runtime_error(mjcf_path + ": drive of joint '" + spec.joint +
-                               "': only hinge and slide joints can be driven");
+      throw InputError(mjcf_path + ": drive of joint '" + spec.joint +
+                       "': only hinge and slide joints can be driven");
     }
     Drive d{spec, m->jnt_qposadr[j], m->jnt_dofadr[j], 0.0};
     d.initial = engine_->data->qpos[d.qpos];
@@ -76,8 +78,8 @@ MujocoMechanism& MujocoMechanism::operator=(MujocoMechanism&&) noexcept = defaul
 int MujocoMechanism::body(const std::string& name) const {
   const int id = mj_name2id(engine_->model, mjOBJ_BODY, name.c_str());
   if (id < 0) {
-    throw std::runtime_error(file_ + ": no body named '" + name + "'; the mechanism has " +
-                             join(body_names()));
+    throw InputError(file_ + ": no body named '" + name + "'; the mechanism has " +
+                     join(body_names()));
   }
   return id;
 }
@@ -85,8 +87,8 @@ int MujocoMechanism::body(const std::string& name) const {
 int MujocoMechanism::joint(const std::string& name) const {
   const int id = mj_name2id(engine_->model, mjOBJ_JOINT, name.c_str());
   if (id < 0) {
-    throw std::runtime_error(file_ + ": no joint named '" + name + "'; the mechanism has " +
-                             join(joint_names()));
+    throw InputError(file_ + ": no joint named '" + name + "'; the mechanism has " +
+                     join(joint_names()));
   }
   return id;
 }
@@ -172,10 +174,10 @@ void MujocoMechanism::advance(double span) {
     if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
         d->warning[mjWARN_BADQVEL].number > 0) {
       m->opt.timestep = saved_step;
-      throw std::runtime_error(file_ +
-                               ": the mechanism became unstable at t = " + std::to_string(d->time) +
-                               " s (NaN or huge accelerations); lower <option timestep>, add "
-                               "joint damping or soften the loads");
+      throw ResultError(file_ +
+                        ": the mechanism became unstable at t = " + std::to_string(d->time) +
+                        " s (NaN or huge accelerations); lower <option timestep>, add "
+                        "joint damping or soften the loads");
     }
   }
   m->opt.timestep = saved_step;
@@ -199,7 +201,7 @@ void MujocoMechanism::restore(const std::vector<double>& s) {
   const mjModel* m = engine_->model;
   mjData* d = engine_->data;
   if (s.size() != static_cast<std::size_t>(1 + m->nq + m->nv + m->na)) {
-    throw std::runtime_error(file_ + ": the saved mechanism state does not fit this model");
+    throw InputError(file_ + ": the saved mechanism state does not fit this model");
   }
   d->time = s[0];
   std::copy(s.begin() + 1, s.begin() + 1 + m->nq, d->qpos);

@@ -31,7 +31,7 @@ struct JointState {
 class MujocoMechanism {
  public:
   /// Loads `mjcf_path`; gravity overrides the file's so DEM and MBD agree. Throws
-  /// std::runtime_error naming the file (and MuJoCo's message) if it cannot be loaded, and
+  /// InputError naming the file (and MuJoCo's message) if it cannot be loaded, and
   /// naming the joint (with the joints the model has) if a drive names no hinge/slide joint.
   MujocoMechanism(const std::string& mjcf_path, const Vec3& gravity,
                   std::vector<JointDrive> drives);

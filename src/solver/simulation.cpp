@@ -7,6 +7,7 @@
 #include <string>
 
 #include "contact/contact_law.hpp"
+#include "core/error.hpp"
 #include "geometry/closest_point.hpp"
 
 namespace clod {
@@ -92,10 +93,10 @@ double Simulation::adaptive_skin() const {
 
 void Simulation::check_finite(double worst_displacement2) const {
   if (worst_displacement2 > 1e300) {
-    throw std::runtime_error("particle state became NaN or infinite at step " +
-                             std::to_string(step_) + " (t = " + std::to_string(time_) +
-                             " s): the time step is probably too large for these materials; "
-                             "use simulation.time_step: auto or a smaller value");
+    throw ResultError("particle state became NaN or infinite at step " + std::to_string(step_) +
+                      " (t = " + std::to_string(time_) +
+                      " s): the time step is probably too large for these materials; "
+                      "use simulation.time_step: auto or a smaller value");
   }
 }
 
@@ -147,9 +148,9 @@ void Simulation::rebuild() {
   }
   for (int a = 0; a < 3; ++a) {
     if (domain_.periodic[a] && domain_.length(a) < 2.0 * cell_size) {
-      throw std::runtime_error("domain: periodic length along " + std::string(1, "xyz"[a]) +
-                               " is shorter than twice the contact range (" +
-                               std::to_string(2.0 * cell_size) + " m); enlarge domain.min/max");
+      throw InputError("domain: periodic length along " + std::string(1, "xyz"[a]) +
+                       " is shorter than twice the contact range (" +
+                       std::to_string(2.0 * cell_size) + " m); enlarge domain.min/max");
     }
   }
   neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
@@ -420,11 +421,11 @@ void Simulation::insert_due_particles() {
         factory.due(time_, particles_.position, particles_.radius, clear_of_walls);
     for (const ParticleSpec& spec : due) add_particle(spec);
     if (factory.stalled_batches() > kMaxStalledBatches) {
-      throw std::runtime_error("factory '" + factory.spec().name + "' found no room for " +
-                               std::to_string(kMaxStalledBatches) +
-                               " batches in a row (region full, or inside a wall); it placed " +
-                               std::to_string(factory.inserted()) +
-                               " particles: enlarge its region or lower its rate");
+      throw ResultError("factory '" + factory.spec().name + "' found no room for " +
+                        std::to_string(kMaxStalledBatches) +
+                        " batches in a row (region full, or inside a wall); it placed " +
+                        std::to_string(factory.inserted()) +
+                        " particles: enlarge its region or lower its rate");
     }
   }
 }
@@ -432,14 +433,14 @@ void Simulation::insert_due_particles() {
 void Simulation::restore_state(SimulationState state) {
   const std::size_t n = state.particles.size();
   if (state.wall_history.size() != n * walls_.size()) {
-    throw std::runtime_error("checkpoint: it was written for a scene with " +
-                             std::to_string(n > 0 ? state.wall_history.size() / n : 0) +
-                             " wall planes, this scene has " + std::to_string(walls_.size()));
+    throw InputError("checkpoint: it was written for a scene with " +
+                     std::to_string(n > 0 ? state.wall_history.size() / n : 0) +
+                     " wall planes, this scene has " + std::to_string(walls_.size()));
   }
   for (int m : state.particles.material) {
     if (m < 0 || m >= materials_.size()) {
-      throw std::runtime_error("checkpoint: a particle's material index " + std::to_string(m) +
-                               " does not exist in this scene's materials");
+      throw InputError("checkpoint: a particle's material index " + std::to_string(m) +
+                       " does not exist in this scene's materials");
     }
   }
   time_ = state.time;
@@ -452,8 +453,8 @@ void Simulation::restore_state(SimulationState state) {
   wall_history_ = std::move(state.wall_history);
   neighbors_.restore(std::move(state.neighbors));
   if (state.factories.size() != factories_.size()) {
-    throw std::runtime_error("checkpoint: it has " + std::to_string(state.factories.size()) +
-                             " factories, this scene has " + std::to_string(factories_.size()));
+    throw InputError("checkpoint: it has " + std::to_string(state.factories.size()) +
+                     " factories, this scene has " + std::to_string(factories_.size()));
   }
   for (std::size_t k = 0; k < factories_.size(); ++k) factories_[k].restore(state.factories[k]);
   for (MeshBody& body : meshes_) body.place(time_);

@@ -95,7 +95,7 @@ class Simulation {
   std::size_t lost_particles() const { return lost_; }
 
   /// The evolving state (after initialize()), and its restoration into a simulation built
-  /// from the same scene. Throws std::runtime_error if the state does not fit the scene.
+  /// from the same scene. Throws InputError if the state does not fit the scene.
   SimulationState save_state() const;
   void restore_state(SimulationState state);
 

@@ -18,7 +18,8 @@ target_link_libraries(analysis_tests PRIVATE clod_analysis GTest::gtest_main)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(TARGET clod_io AND TARGET CLI11::CLI11)
   target_sources(analysis_tests PRIVATE repose_command_test.cpp
-                                        ${PROJECT_SOURCE_DIR}/src/app/cmd_repose.cpp)
+                                        ${PROJECT_SOURCE_DIR}/src/app/cmd_repose.cpp
+                                        ${PROJECT_SOURCE_DIR}/src/app/exit_status.cpp)
   target_link_libraries(analysis_tests PRIVATE clod_io CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(analysis_tests PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

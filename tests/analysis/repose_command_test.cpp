@@ -16,6 +16,7 @@
 
 #include "analysis/repose_angle.hpp"
 #include "app/cmd_repose.hpp"
+#include "app/exit_status.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
 #include "synthetic_piles.hpp"
@@ -43,11 +44,7 @@ Result run(std::vector<std::string> args) {
   auto* old_out = std::cout.rdbuf(out.rdbuf());
   auto* old_err = std::cerr.rdbuf(err.rdbuf());
   Result r;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    r.code = app.exit(e, out, err);
-  }
+  r.code = run_command_line(app, static_cast<int>(argv.size()), argv.data());
   std::cout.rdbuf(old_out);
   std::cerr.rdbuf(old_err);
   r.out = out.str();
@@ -138,13 +135,13 @@ TEST(ReposeCommand, RunFolderAndTable) {
   fs::remove_all(dir);
 }
 
-TEST(ReposeCommand, ErrorsAreReportedWithCode1) {
+TEST(ReposeCommand, ErrorsAreReportedWithCode2) {
   const fs::path dir = scratch("errors");
   const Result missing = run({"repose", (dir / "nothing_here").string()});
-  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("no such run folder or file"), std::string::npos) << missing.err;
   const Result no_csv = run({"repose", dir.string()});
-  EXPECT_EQ(no_csv.code, 1);
+  EXPECT_EQ(no_csv.code, 2);
   EXPECT_NE(no_csv.err.find("particles.csv"), std::string::npos) << no_csv.err;
 
   {  // only a layer two spheres thick: no pile
@@ -158,20 +155,24 @@ TEST(ReposeCommand, ErrorsAreReportedWithCode1) {
     write_frame(out, 1.0, layer);
   }
   const Result flat = run({"repose", dir.string(), "--json"});
-  EXPECT_EQ(flat.code, 1);
+  EXPECT_EQ(flat.code, 2);
   EXPECT_NE(flat.err.find("flat layer"), std::string::npos) << flat.err;
   EXPECT_TRUE(flat.out.empty()) << flat.out;
 
   const Result three = run({"repose", dir.string(), "--directions", "3"});
-  EXPECT_EQ(three.code, 1);
+  EXPECT_EQ(three.code, 2);
   EXPECT_NE(three.err.find("at least 4"), std::string::npos) << three.err;
+  // 2e9 directions ran for hours.
+  const Result many = run({"repose", dir.string(), "--directions", "2000000000"});
+  EXPECT_EQ(many.code, 2);
+  EXPECT_NE(many.err.find("at most 3600"), std::string::npos) << many.err;
 
   {
     std::ofstream out(dir / "particles.csv");
     out << kParticleCsvHeader << "\n0,0,1,2,3,0,0,0,0,0,0,0,0,0,nan,soil,0\n";
   }
   const Result bad = run({"repose", dir.string()});
-  EXPECT_EQ(bad.code, 1);
+  EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("particles.csv:2:"), std::string::npos) << bad.err;
   fs::remove_all(dir);
 }

@@ -156,7 +156,7 @@ TEST(CalibrateCommandErrors, BadFileAndForeignFolderAreRefused) {
   fs::create_directories(dir / "foreign");
   dir.write("foreign/notes.txt", "not a calibration");
   const Result f = calibrate(dir, tiny() + " --out " + (dir / "foreign").string());
-  EXPECT_EQ(f.code, 2);
+  EXPECT_EQ(f.code, 3);  // refused, to protect the folder's files
   EXPECT_NE(f.out.find("holds files but no calibration (plan.json)"), std::string::npos) << f.out;
 }
 

@@ -148,7 +148,7 @@ TEST(CalibrationPipeline, ChangedCalibrationIsRefusedNamingTheChange) {
   try {
     (void)f.run(changed);
     FAIL() << "a changed calibration was accepted";
-  } catch (const SceneError& e) {
+  } catch (const RefusedError& e) {  // exit 3: the folder's runs are kept
     const std::string what = e.what();
     EXPECT_NE(what.find("changed.yaml"), std::string::npos) << what;
     EXPECT_NE(what.find("factors.X1.high: 0.6 -> 0.7"), std::string::npos) << what;

@@ -17,6 +17,8 @@ add_executable(doe_tests
   test_study_screening.cpp
   test_study_response_surface.cpp
   ${PROJECT_SOURCE_DIR}/src/app/cmd_doe.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/exit_status.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/scene_error.cpp
 )
 target_link_libraries(doe_tests PRIVATE clod_doe CLI11::CLI11 GTest::gtest_main)
 target_compile_definitions(doe_tests PRIVATE

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cmd_doe.hpp"
+#include "app/exit_status.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -35,11 +36,7 @@ Result run(std::vector<std::string> args) {
   auto* old_out = std::cout.rdbuf(out.rdbuf());
   auto* old_err = std::cerr.rdbuf(err.rdbuf());
   Result r;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    r.code = app.exit(e, out, err);
-  }
+  r.code = clod::run_command_line(app, static_cast<int>(argv.size()), argv.data());
   std::cout.rdbuf(old_out);
   std::cerr.rdbuf(old_err);
   r.out = out.str();
@@ -104,14 +101,14 @@ TEST(Cli, AnalyzeScreeningWithDummyError) {
 
 TEST(Cli, AnalyzeErrorsNameFileColumnAndRemedy) {
   Result r = run({"doe", "analyze", kTable7, "--factors", "X2,X4", "--response", "angle"});
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(kTable7), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("'X4'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the columns are"), std::string::npos) << r.err;
 
   r = run({"doe", "analyze", kTable4, "--factors", "X1,X2,X3,X4,X5", "--response", "angle",
            "--model", "quadratic"});
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(kTable4), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("21 coefficients"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("only 12 runs"), std::string::npos) << r.err;
@@ -122,14 +119,14 @@ TEST(Cli, AnalyzeErrorsNameFileColumnAndRemedy) {
     f << "X2,angle\n1,30\n-1,abc\n0,31\n";
   }
   r = run({"doe", "analyze", bad, "--factors", "X2", "--response", "angle"});
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(bad + ": row 2 (line 3), column 'angle': 'abc' is not a number"),
             std::string::npos)
       << r.err;
   std::remove(bad.c_str());
 
   r = run({"doe", "analyze", "/nonexistent/t.csv", "--factors", "X2", "--response", "angle"});
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("/nonexistent/t.csv: cannot open"), std::string::npos) << r.err;
 }
 
@@ -209,8 +206,15 @@ TEST(Cli, DesignWritesCsvWithActualColumns) {
   EXPECT_EQ(pb.header.size(), 12u);
 
   r = run({"doe", "design", "bbd", "--factors", "3", "--alpha", "face", "--out", out});
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--alpha does not apply to bbd"), std::string::npos) << r.err;
+
+  // std::stoi said "stoi" (exit 1) for a count beyond int.
+  r = run({"doe", "design", "ccd", "--factors", "99999999999", "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("clod doe design: error: --factors 99999999999: at most 1000 factors"),
+            std::string::npos)
+      << r.err;
 
   r = run({"doe", "design", "factorial", "--factors", "7", "--fraction", "4", "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -19,7 +19,9 @@ add_executable(geometry_tests
 target_link_libraries(geometry_tests PRIVATE clod_geometry GTest::gtest_main)
 if(TARGET CLI11::CLI11)
   target_sources(geometry_tests PRIVATE shape_command_test.cpp
-                                        ${PROJECT_SOURCE_DIR}/src/app/cmd_shape.cpp)
+                                        ${PROJECT_SOURCE_DIR}/src/app/cmd_shape.cpp
+                                        ${PROJECT_SOURCE_DIR}/src/app/exit_status.cpp
+                                        ${PROJECT_SOURCE_DIR}/src/io/scene_error.cpp)
   target_link_libraries(geometry_tests PRIVATE CLI11::CLI11)
 endif()
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cmd_shape.hpp"
+#include "app/exit_status.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "temp_folder.hpp"
@@ -30,14 +31,9 @@ Result run(std::vector<std::string> args) {
   Result r;
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::Error& e) {
-    r.code = e.get_exit_code();
-    r.err = e.what();
-  }
+  r.code = run_command_line(app, static_cast<int>(argv.size()), argv.data());
   r.out = testing::internal::GetCapturedStdout();
-  r.err += testing::internal::GetCapturedStderr();
+  r.err = testing::internal::GetCapturedStderr();
   return r;
 }
 
@@ -161,12 +157,24 @@ TEST(ShapeCommand, RefusesWhatDoesNotApply) {
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "cylinder.segments = 10")) << r.err;
 
+  // A count beyond any use is refused by name, not with std::bad_alloc or hours of work.
+  r = run({"shape", "cylinder", "--segments", "2000000000", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "cylinder.segments = 2e+09: must not exceed 65536")) << r.err;
+  r = run({"shape", "funnel", "--rings", "2000000000", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "funnel.rings = 2e+09: must not exceed 100000")) << r.err;
+  r = run({"shape", "plate", "--divisions", "100000", "--out", path});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "exceed 10^7 cells")) << r.err;
+  EXPECT_FALSE(contains(r.err, "bad_alloc")) << r.err;
+
   r = run({"shape", "sphere", "--out", path});
-  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, 2);  // CLI11's own check, a usage error
 
   ASSERT_EQ(run({"shape", "plate", "--out", path}).code, 0);
   r = run({"shape", "plate", "--out", path});
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 3);  // refused, to keep the existing file
   EXPECT_TRUE(contains(r.err, "already exists; pass --overwrite")) << r.err;
   EXPECT_EQ(run({"shape", "plate", "--divisions", "4", "--overwrite", "--out", path}).code, 0);
   EXPECT_EQ(read_stl(path).triangles.size(), 4u * (16 + 8));

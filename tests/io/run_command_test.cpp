@@ -180,7 +180,7 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   const std::string command = std::string(CLOD_BINARY) + " run " + scene + " --out " +
                               (dir / "flipped").string() + " --restart " +
                               (dir / "flipped.ckpt").string() + " > " + flipped_log + " 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 3);
+  EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 2);
   EXPECT_NE(read(flipped_log).find("checksum does not match"), std::string::npos)
       << read(flipped_log);
   EXPECT_FALSE(fs::exists(dir / "flipped" / "run.json"));
@@ -198,7 +198,7 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
                                      (dir / "fourth").string() + " --restart " +
                                      (dir / "first" / "checkpoint" / "final.ckpt").string() +
                                      " > " + format_log + " 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(format_command.c_str())), 3);
+  EXPECT_EQ(WEXITSTATUS(std::system(format_command.c_str())), 2);
   EXPECT_NE(read(format_log).find("checkpoint in format 99"), std::string::npos)
       << read(format_log);
   EXPECT_EQ(read(format_log).find("damaged"), std::string::npos) << read(format_log);
@@ -207,7 +207,7 @@ output: {interval: 0.01, particles_csv: true, checkpoint_interval: 0.02}
   std::ofstream(dir / "bad.ckpt") << "CLODCKPT garbage";
   EXPECT_EQ(run(scene + " --out " + (dir / "third").string() + " --restart " +
                 (dir / "bad.ckpt").string()),
-            3);
+            2);
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,10 @@
 // Bad scenes fail with a message naming the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "io/scene_builder.hpp"
@@ -170,6 +174,126 @@ TEST(SceneErrors, YamlSyntaxErrorHasALine) {
   const std::string e = error_of(replace(kGood, "gravity: [0, 0, 0]}", "gravity: [0, 0, 0]"));
   EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("YAML syntax"), std::string::npos) << e;
+}
+
+// No library text reaches the user: what yaml-cpp, std::stoul and std::vector would say
+// ("bad conversion", "operator[] call on a scalar", "stoul", "std::bad_alloc") is a message that
+// names the file, the line and the key. Each of these inputs gave such a text before.
+void expect_no_library_text(const std::string& e) {
+  EXPECT_FALSE(e.empty());
+  for (const char* raw : {"yaml-cpp", "conversion", "operator[]", "stoul", "bad_alloc",
+                          "_M_default_append", "max_size"}) {
+    EXPECT_EQ(e.find(raw), std::string::npos) << raw << " in: " << e;
+  }
+}
+
+TEST(SceneErrors, MaterialGivenTwiceIsNamed) {
+  // The material map is read entry by entry, not through allow_only: the first used to win.
+  const std::string e =
+      error_of(replace(kGood, "  glass: {density: 2500, shear_modulus: 2.6e10, poisson: 0.25}\n",
+                       "  glass: {density: 2500, shear_modulus: 2.6e10, poisson: 0.25}\n"
+                       "  glass: {density: 1000, shear_modulus: 2.6e10, poisson: 0.25}\n"));
+  EXPECT_NE(e.find("bad.yaml:4: materials.glass: key given twice"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, KeyThatIsAListIsNamed) {
+  const std::string e = error_of(replace(kGood, "  glass: {density", "  [glass]: {density"));
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("bad.yaml:3: materials: a key must be a plain name"), std::string::npos) << e;
+  const std::string top = error_of(replace(kGood, "particles:\n", "[particles]:\n"));
+  expect_no_library_text(top);
+  EXPECT_NE(top.find("bad.yaml:6:"), std::string::npos) << top;
+  const std::string shape = error_of(
+      kGood + "meshes:\n  - {name: tool, shape: {kind: plate, [length]: 0.1}, material: glass}\n");
+  expect_no_library_text(shape);
+  EXPECT_NE(shape.find("meshes[0].shape"), std::string::npos) << shape;
+}
+
+TEST(SceneErrors, MaterialNameThatIsAListIsNamed) {
+  const std::string e =
+      error_of(replace(kGood, "{materials: [glass, glass]", "{materials: [[glass], glass]"));
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("bad.yaml:5: interactions[0].materials[0]: expected a single value"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneErrors, SetBelowASingleValueOrAListIsNamed) {
+  // yaml-cpp: "operator[] call on a scalar"; std::stoul: "stoul".
+  std::string e = error_of(kGood, {"simulation.end_time.x=1"});
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("--set simulation.end_time.x: simulation.end_time is a single value (2.0e-4)"),
+            std::string::npos)
+      << e;
+  e = error_of(kGood, {"particles.0.radius.x=1"});
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("particles.0.radius is a single value"), std::string::npos) << e;
+  e = error_of(kGood, {"particles.99999999999999999999.radius=1"});
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("particles has 2 entries (0 to 1), not 99999999999999999999"), std::string::npos)
+      << e;
+  e = error_of(kGood, {"particles.first.radius=1"});
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("particles is a list; index its entries by number"), std::string::npos) << e;
+  e = error_of(kGood, {"simulation..end_time=1"});
+  EXPECT_NE(e.find("empty part"), std::string::npos) << e;
+}
+
+TEST(SceneErrors, CountBeyondTheMachinesMemoryIsNamed) {
+  // count: 3000000000 ended in std::bad_alloc, count: 1000000000 in a validate that never returned.
+  for (const char* count : {"3000000000", "1000000000000"}) {
+    const std::string e = error_of(replace(
+        kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+        std::string("  - {box: {min: [0, 0, 0], max: [10, 10, 10]}, count: ") + count +
+            ", material: glass, radius: 0.005}"));
+    expect_no_library_text(e);
+    EXPECT_NE(e.find("bad.yaml:7: particles[0].count: "), std::string::npos) << e;
+    EXPECT_NE(e.find("GB"), std::string::npos) << e;
+    EXPECT_NE(e.find("lower count"), std::string::npos) << e;
+  }
+  const std::string factory =
+      error_of(kGood +
+               "factories:\n  - {region: {box: {min: [0, 0, 0], max: [0.05, 0.05, 0.05]}}, "
+               "material: glass, count: 3000000000, radius: 0.001}\n");
+  expect_no_library_text(factory);
+  EXPECT_NE(factory.find("factories[0].count"), std::string::npos) << factory;
+}
+
+TEST(SceneErrors, InputErrorCarriesFileLineAndKey) {
+  try {
+    parse_scene(replace(kGood, "static_friction", "static_fricton"), "bad.yaml");
+    FAIL() << "the unknown key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.key(), "interactions[0].static_fricton");
+  }
+}
+
+// The particle CSV reader (particles: - csv:, clod repose, clod density): a number field with
+// text, a whole-number field out of range, a folder given as the file.
+TEST(SceneErrors, ParticleCsvFieldsAreCheckedWithTheirLine) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("clod_csv_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "folder.csv");
+  auto scene_with = [&](const std::string& rows) {
+    std::ofstream(dir / "bed.csv") << "time,id,x,y,z,radius,material,tag\n" << rows;
+    return error_of(replace(
+        kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+        "  - {csv: " + (dir / "bed.csv").string() + "}"));
+  };
+  std::string e = scene_with("0,1,0,0,zero,0.001,glass,0\n");
+  expect_no_library_text(e);
+  EXPECT_NE(e.find("bed.csv:2: column 'z': not a finite number: 'zero'"), std::string::npos) << e;
+  e = scene_with("0,1,0,0,0,0.001,glass,1e300\n");
+  EXPECT_NE(e.find("bed.csv:2: column 'tag': expected a whole number"), std::string::npos) << e;
+  e = scene_with("0,2.5,0,0,0,0.001,glass,0\n");
+  EXPECT_NE(e.find("bed.csv:2: column 'id': expected a whole number"), std::string::npos) << e;
+  e = error_of(replace(
+      kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
+      "  - {csv: " + (dir / "folder.csv").string() + "}"));
+  EXPECT_NE(e.find("folder.csv: is a folder, not a particle CSV file"), std::string::npos) << e;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
