@@ -9,7 +9,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# Off by default, so that a binary built here runs on any x86-64 (another machine, a container,
+# an install); bench/run_settle.sh turns it on for its timings.
+option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(CLOD_TESTS "Build the test suite" ON)
 option(CLOD_WITH_DOE "Build the design-of-experiments module" ON)
 

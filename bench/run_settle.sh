@@ -3,7 +3,9 @@
 #   bash bench/run_settle.sh [stage ...]      (from anywhere; see bench/README.md)
 #   stages (default: all, in order): init settle tile bench table
 #   env: CODES="clod lig lmp"  NS="10000 50000 200000"  NPS="1 2"  NBENCH=2000  NWARM=1000
-#        CLOD=build/clod  PEERS=../shared/peers  WORK=bench/work  SETTLE_THREADS=$(nproc)
+#        CLOD=(built here)  PEERS=../shared/peers  WORK=bench/work  SETTLE_THREADS=$(nproc)
+# Clod is timed as built for this CPU: unless CLOD names a binary, the script builds one with
+# -march=native (-DCLOD_NATIVE=ON, which a plain build leaves off) in build-native/.
 # Everything is written under $WORK/settle (git-ignored); the table also goes to
 # $WORK/settle/results_settle.md. Installs nothing: a missing peer is reported and skipped.
 set -u
@@ -11,7 +13,7 @@ BENCH="$(cd "$(dirname "$0")" && pwd)"
 ROOT="$(dirname "$BENCH")"
 PEERS="${PEERS:-$ROOT/../shared/peers}"
 WORK="${WORK:-$BENCH/work}"
-CLOD="${CLOD:-$ROOT/build/clod}"
+CLOD="${CLOD:-}"
 STAGES="${*:-init settle tile bench table}"
 CODES="${CODES:-clod lig lmp}"
 NS="${NS:-10000 50000 200000}"
@@ -27,6 +29,17 @@ W="$WORK/settle"
 die() { echo "run_settle: $*" >&2; exit 1; }
 for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4)"; done
 
+# --- Clod for this CPU: -march=native is opt-in (CLOD_NATIVE), and a benchmark opts in ------
+native_clod() {
+  local dir="$ROOT/build-native"
+  echo "run_settle: building Clod with -march=native (-DCLOD_NATIVE=ON) in $dir"
+  mkdir -p "$dir"
+  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCLOD_NATIVE=ON \
+      -DCLOD_TESTS=OFF > "$dir/build.log" 2>&1 && cmake --build "$dir" --target clod >> "$dir/build.log" 2>&1 \
+    && CLOD="$dir/clod" || echo "run_settle: the native build failed; see $dir/build.log"
+}
+[ -z "$CLOD" ] && [[ " $CODES " == *" clod "* ]] && native_clod
+
 # --- which codes can run here ------------------------------------------------------------
 codes=""; need_peers=0
 for c in $CODES; do
@@ -38,8 +51,8 @@ for c in $CODES; do
       continue
     fi ;;
   clod)
-    if ! "$CLOD" run --help >/dev/null 2>&1; then
-      echo "run_settle: skipping clod: $CLOD missing or not working; build it with: scripts/setup"
+    if [ -z "$CLOD" ] || ! "$CLOD" run --help >/dev/null 2>&1; then
+      echo "run_settle: skipping clod: '$CLOD' missing or not working; build it with: scripts/setup"
       continue
     fi ;;
   *) die "unknown code '$c' (use clod, lig, lmp)" ;;

@@ -6,6 +6,7 @@
 // deterministic, so the outcome is the same every time).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -99,7 +100,20 @@ TEST_F(CalibrateCommand, SecondInvocationRunsNothingAndADeletedPointRunsAlone) {
   EXPECT_EQ(again.code, 0) << again.out;
   EXPECT_EQ(again.out.find("deg ("), std::string::npos) << again.out;  // no point ran
   EXPECT_NE(again.out.find("screening: 8 point(s) already done"), std::string::npos);
-  fs::remove_all(cal / "rsm" / "point-03");
+  // A point that was measured (which ones the tiny piles allow is physics, and differs between
+  // a portable and a -march=native build), deleted, is the only one run again.
+  int deleted = 0;
+  const nlohmann::json before = json(cal);  // kept alive: the loop reads into it
+  for (const auto& p : before["rsm"]["points"]) {
+    if (p.value("status", "") == "ok") {
+      deleted = p["number"].get<int>();
+      break;
+    }
+  }
+  ASSERT_GT(deleted, 0);
+  char name[16];
+  std::snprintf(name, sizeof name, "%02d", deleted);
+  fs::remove_all(cal / "rsm" / ("point-" + std::string(name)));
   const Result third = calibrate(*dir_, tiny() + " --out " + cal.string() + " --no-figures");
   EXPECT_EQ(third.code, 0) << third.out;
   std::smatch m;
@@ -108,7 +122,7 @@ TEST_F(CalibrateCommand, SecondInvocationRunsNothingAndADeletedPointRunsAlone) {
   for (auto it = std::sregex_iterator(third.out.begin(), third.out.end(), ran);
        it != std::sregex_iterator(); ++it, ++runs) {
     EXPECT_EQ((*it)[1], "rsm");
-    EXPECT_EQ((*it)[2], "03");
+    EXPECT_EQ((*it)[2], name);
   }
   EXPECT_EQ(runs, 1) << third.out;
   EXPECT_EQ(json(cal)["confirmation"]["angle"], json(cal)["confirmation"]["angle"]);

@@ -2,6 +2,9 @@
 # (400 particles) screened in 8 runs (4 dummy columns), a face-centred central composite design
 # over the two chosen, one confirmation: 18 runs of about a second each.
 scene: tiny_pile.yaml
+# The seed with which the tiny piles, rough as they are, let the calibration complete both in a
+# portable build and with -march=native (whose rounding differs: FMA).
+set: [simulation.seed=5]
 factors:
   - name: X1
     description: Soil-to-soil static friction coefficient
