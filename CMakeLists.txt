@@ -44,7 +44,23 @@ add_custom_target(clod_version ALL
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp
   COMMENT "git revision")
 
+include(GNUInstallDirs)
+# Where an installed clod finds its Python helpers (tools/*.py, for figures and reports),
+# relative to its own folder: src/io/tool_scripts.cpp reads it.
+file(RELATIVE_PATH CLOD_BIN_TO_TOOLS "/${CMAKE_INSTALL_BINDIR}"
+     "/${CMAKE_INSTALL_DATADIR}/clod/tools")
+
 add_subdirectory(src)
+
+# cmake --install build --prefix DIR: DIR/bin/clod, its helpers in DIR/share/clod/tools, the
+# example scenes in DIR/share/clod/scenes, README and docs/ in DIR/share/doc/clod.
+install(TARGETS clod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/clod/tools USE_SOURCE_PERMISSIONS
+        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/clod/scenes)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(CLOD_TESTS)
   enable_testing()
   add_subdirectory(tests)

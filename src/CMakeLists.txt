@@ -33,7 +33,8 @@ add_library(clod_io STATIC
   io/mechanism_loader.cpp
   io/tool_scripts.cpp
 )
-target_compile_definitions(clod_io PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(clod_io PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           CLOD_BIN_TO_TOOLS="${CLOD_BIN_TO_TOOLS}")
 target_link_libraries(clod_io PUBLIC clod_engine clod_geometry yaml-cpp nlohmann_json::nlohmann_json)
 
 if(CLOD_WITH_DOE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doe/CMakeLists.txt)

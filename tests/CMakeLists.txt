@@ -58,6 +58,11 @@ clod_test(app_tests
 target_link_libraries(app_tests PRIVATE clod_app)
 add_dependencies(app_tests clod)
 
+# cmake --install into a temporary prefix: the installed clod runs and finds its helpers there.
+add_test(NAME Install.RunsFromItsPrefixWithItsHelpers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_COMMAND})
+
 add_subdirectory(geometry)
 add_subdirectory(analysis)
 

@@ -14,21 +14,27 @@ std::string find_tool_script(const std::string& name, const std::string& purpose
   std::vector<fs::path> candidates;
   if (const char* dir = std::getenv("CLOD_TOOLS_DIR")) candidates.push_back(fs::path(dir));
   std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (int up = 0; !ec && up < 5 && exe.has_parent_path() && exe != exe.parent_path(); ++up) {
-    exe = exe.parent_path();
-    candidates.push_back(exe / "tools");
-    candidates.push_back(exe / "share" / "clod" / "tools");
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+#ifdef CLOD_BIN_TO_TOOLS
+    // Installed: PREFIX/bin/clod beside PREFIX/share/clod/tools (cmake --install).
+    candidates.push_back((exe.parent_path() / CLOD_BIN_TO_TOOLS).lexically_normal());
+#endif
+    // A build folder inside the source tree (build/clod), or a copy of the binary below it.
+    fs::path up = exe.parent_path();
+    for (int level = 0; level < 5 && up != up.parent_path(); ++level, up = up.parent_path()) {
+      candidates.push_back(up / "tools");
+    }
   }
 #ifdef CLOD_SOURCE_DIR
-  candidates.push_back(fs::path(CLOD_SOURCE_DIR) / "tools");
+  candidates.push_back(fs::path(CLOD_SOURCE_DIR) / "tools");  // a build folder elsewhere
 #endif
   for (const auto& c : candidates) {
-    if (fs::exists(c / name)) return (c / name).string();
+    if (fs::is_regular_file(c / name, ec)) return (c / name).string();
   }
   throw SceneError(purpose + ": tools/" + name +
-                   " not found next to the clod executable; set CLOD_TOOLS_DIR to the folder "
-                   "that holds it");
+                   " not found next to the clod executable (PREFIX/share/clod/tools once "
+                   "installed); set CLOD_TOOLS_DIR to the folder that holds it");
 }
 
 std::string python_interpreter() {

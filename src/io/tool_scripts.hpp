@@ -5,9 +5,10 @@
 
 namespace clod {
 
-/// tools/NAME: $CLOD_TOOLS_DIR, then the folders above the executable (a build folder inside
-/// the source tree, or an install prefix's share/clod/tools), then the source tree this was
-/// compiled from. Throws SceneError naming `purpose` if it is nowhere.
+/// tools/NAME: $CLOD_TOOLS_DIR, then the installed helpers relative to the executable
+/// (/proc/self/exe; PREFIX/bin/clod finds PREFIX/share/clod/tools), then tools/ in the folders
+/// above it (a build folder inside the source tree), then the source tree this was compiled
+/// from. Throws SceneError naming `purpose` if it is nowhere.
 std::string find_tool_script(const std::string& name, const std::string& purpose);
 
 /// Debian's python3-matplotlib belongs to /usr/bin/python3, which a python3 earlier on PATH
