@@ -9,7 +9,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# Off by default, so that a binary built here runs on any x86-64 (another machine, a container,
+# an install); bench/run_settle.sh turns it on for its timings.
+option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(CLOD_TESTS "Build the test suite" ON)
 option(CLOD_WITH_DOE "Build the design-of-experiments module" ON)
 
@@ -42,7 +44,23 @@ add_custom_target(clod_version ALL
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp
   COMMENT "git revision")
 
+include(GNUInstallDirs)
+# Where an installed clod finds its Python helpers (tools/*.py, for figures and reports),
+# relative to its own folder: src/io/tool_scripts.cpp reads it.
+file(RELATIVE_PATH CLOD_BIN_TO_TOOLS "/${CMAKE_INSTALL_BINDIR}"
+     "/${CMAKE_INSTALL_DATADIR}/clod/tools")
+
 add_subdirectory(src)
+
+# cmake --install build --prefix DIR: DIR/bin/clod, its helpers in DIR/share/clod/tools, the
+# example scenes in DIR/share/clod/scenes, README and docs/ in DIR/share/doc/clod.
+install(TARGETS clod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/clod/tools USE_SOURCE_PERMISSIONS
+        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/clod/scenes)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(CLOD_TESTS)
   enable_testing()
   add_subdirectory(tests)
