@@ -24,6 +24,7 @@ add_library(clod_io STATIC
   io/yaml_reader.cpp
   io/scene_loader.cpp
   io/scene_builder.cpp
+  io/scene_limits.cpp
   io/particle_csv.cpp
   io/atomic_file.cpp
   io/vtk_writer.cpp

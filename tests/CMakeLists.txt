@@ -46,6 +46,8 @@ clod_test(solver_tests
 clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
+  io/initial_state_test.cpp
+  io/limits_command_test.cpp
 )
 add_dependencies(io_tests clod)
 

@@ -60,6 +60,12 @@ void check_options(const ReposeOptions& o) {
     throw ReposeError("directions: " + std::to_string(o.directions) +
                       ": measure in at least 4 azimuthal directions (the study uses 4)");
   }
+  // Each direction is a pass over the pile; beyond 0.1 degree apart the strips (1.5 mean
+  // diameters wide) only measure the same particles again.
+  if (o.directions > kMaxDirections) {
+    throw ReposeError("directions: " + std::to_string(o.directions) + ": at most " +
+                      std::to_string(kMaxDirections) + " (0.1 degree apart)");
+  }
   if (!(o.fit_low >= 0.0 && o.fit_high <= 1.0 && o.fit_high - o.fit_low >= 0.1)) {
     throw ReposeError(
         format("fit range %g..%g: give fractions of the pile height with 0 <= low, high <= 1 and "
@@ -348,6 +354,14 @@ ReposeResult measure_repose_angle(const std::vector<PileSphere>& spheres, const 
   }
   r.mean_diameter = diameter_sum / static_cast<double>(r.pile.size());
   r.bin_width = o.bin_width > 0 ? o.bin_width : r.mean_diameter;
+  // A profile has one bin per bin width out to the pile's edge: far below a particle the bins
+  // are empty, and their number grows without bound (a bin width of 1e-12 m asks for 10^10).
+  if (r.bin_width < 0.01 * r.mean_diameter) {
+    throw ReposeError(
+        format("bin width %g m: at least a hundredth of the mean particle diameter "
+               "(%g m); the default is one diameter",
+               r.bin_width, r.mean_diameter));
+  }
   r.strip_half_width = o.strip_half_width > 0 ? o.strip_half_width : 1.5 * r.mean_diameter;
 
   // Step 2: plate and height.

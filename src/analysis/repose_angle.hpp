@@ -57,8 +57,11 @@ struct PileSphere {
   double radius = 0.0;
 };
 
+/// Most azimuthal directions a measurement takes (0.1 degree apart).
+inline constexpr int kMaxDirections = 3600;
+
 struct ReposeOptions {
-  int directions = 4;                 ///< N >= 4, evenly spaced (the study uses 4)
+  int directions = 4;                 ///< 4 <= N <= kMaxDirections, evenly spaced (the study: 4)
   double first_azimuth_deg = 0.0;     ///< azimuth of direction 1, from +x towards +y
   double fit_low = 0.2;               ///< flank fit from this fraction of the pile height ...
   double fit_high = 0.8;              ///< ... up to this one

@@ -84,10 +84,14 @@ void register_calibrate_command(CLI::App& app) {
       "target, confirmation (docs/calibration.md)");
   cmd->add_option("calibration", a->file, "Calibration file (YAML)")->required();
   cmd->add_option("--out,-o", a->out, "Calibration folder (an earlier one is resumed)")->required();
+  // Bounded: each job is a process, each thread an OpenMP thread; far more than any machine
+  // has cores is a typing mistake that would fork or spawn without end.
   cmd->add_option("--jobs", a->jobs,
-                  "Runs at a time (per MPI rank); default: cores / threads-per-run");
+                  "Runs at a time (per MPI rank); default: cores / threads-per-run")
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--threads-per-run", a->threads_per_run, "OpenMP threads of each run")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--scale", a->scale,
                   "Fraction of the scene's poured mass, in (0, 1]; replaces scale.mass");
   cmd->add_flag("--retry-failed", a->retry_failed,

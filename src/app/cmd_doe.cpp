@@ -332,6 +332,12 @@ void run_design(const DesignArgs& args) {
   std::vector<std::string> names;
   int k = 0;
   if (all_digits(args.factors)) {
+    // No design takes more than a few dozen factors; a longer number would not fit an int.
+    constexpr int kMaxFactors = 100;
+    if (args.factors.size() > 3 || std::stoi(args.factors) > kMaxFactors) {
+      throw Error("--factors: " + args.factors + " factors: a design takes at most " +
+                  std::to_string(kMaxFactors));
+    }
     k = std::stoi(args.factors);
   } else {
     names = split_list(args.factors);

@@ -220,7 +220,8 @@ void register_holeform_command(CLI::App& app) {
       ->check(CLI::IsMember({"square", "cone", "bionic", "all"}));
   c->add_option("--set", a->sets, "Override an experiment entry: KEY.PATH=VALUE (repeatable)");
   c->add_option("--bed", a->bed, "Use this settled bed (particles.csv) instead of building one");
-  c->add_option("--threads,-j", a->threads, "OpenMP threads per pass (default: all cores)");
+  c->add_option("--threads,-j", a->threads, "OpenMP threads per pass (default: all cores)")
+      ->check(CLI::Range(0, 4096));
   c->add_flag("!--no-report", a->report, "Skip the figures and report.md");
   c->callback([a] {
     try {

@@ -231,7 +231,7 @@ void register_repose_command(CLI::App& app) {
                   "particles.csv; the last time in it is measured")
       ->required();
   cmd->add_option("--directions", a->directions,
-                  "Number of azimuthal directions, >= 4 (the study's 4; e.g. 8 or 36 for the "
+                  "Number of azimuthal directions, 4 to 3600 (the study's 4; e.g. 8 or 36 for the "
                   "spread)")
       ->capture_default_str();
   cmd->add_option("--first-azimuth", a->first_azimuth,

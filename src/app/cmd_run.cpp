@@ -328,10 +328,17 @@ void register_run_command(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run one simulation from a scene file");
   run->add_option("scene", options->scene, "Scene file (YAML)")->required();
   run->add_option("--out,-o", options->out, "Output folder")->required();
-  run->add_option("--threads,-j", options->threads, "OpenMP threads (default: all cores)");
+  // Bounded: OpenMP would try to start every thread asked for (2e9 of them hang the machine).
+  run->add_option("--threads,-j", options->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(0, 4096));
   run->add_option("--set", options->sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
   run->add_option("--warmup-steps", options->warmup_steps,
-                  "Exclude this many first steps from run.json's timing block");
+                  "Exclude this many first steps from run.json's timing block")
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            return value.empty() || value[0] != '-' ? std::string() : "must not be negative";
+          },
+          "STEPS"));
   run->add_option("--restart", options->restart,
                   "Continue from a checkpoint (DIR/checkpoint/*.ckpt) of this scene");
   run->add_flag("--overwrite", options->overwrite, "Replace an earlier run in --out");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "calibrate/scene_keys.hpp"
+#include "doe/design.hpp"
 #include "doe/plackett_burman.hpp"
 #include "io/scene_error.hpp"
 #include "io/scene_spec.hpp"
@@ -97,7 +98,7 @@ void parse_screening(const YamlReader& r, CalibrationConfig& c) {
   if (design != "plackett-burman" && design != "pb") {
     r.fail("design", "'" + design + "': the screening design is plackett-burman (pb)");
   }
-  c.screening.runs = static_cast<int>(r.integer("runs", 12));
+  c.screening.runs = static_cast<int>(r.integer("runs", 12, 1, 1000));
   bool known = false;
   for (const int n : doe::plackett_burman_sizes()) known = known || n == c.screening.runs;
   if (!known) r.fail("runs", "Plackett-Burman designs have 8, 12, 16, 20 or 24 runs");
@@ -115,8 +116,8 @@ void parse_screening(const YamlReader& r, CalibrationConfig& c) {
 void parse_selection(const YamlReader& r, CalibrationConfig& c) {
   r.allow_only({"min_factors", "max_factors", "factors"});
   const int k = static_cast<int>(c.factors.size());
-  c.selection.min_factors = static_cast<int>(r.integer("min_factors", 2));
-  c.selection.max_factors = static_cast<int>(r.integer("max_factors", 5));
+  c.selection.min_factors = static_cast<int>(r.integer("min_factors", 2, -1000, 1000));
+  c.selection.max_factors = static_cast<int>(r.integer("max_factors", 5, -1000, 1000));
   if (c.selection.min_factors < 1 || c.selection.min_factors > k) {
     r.fail("min_factors",
            "must lie between 1 and the number of factors (" + std::to_string(k) + ")");
@@ -160,9 +161,10 @@ void parse_surface(const YamlReader& r, CalibrationConfig& c) {
     }
   }
   const char* centre_key = r.has("center_points") ? "center_points" : "centre_points";
-  s.centre_points = static_cast<int>(r.integer(centre_key, s.design == "ccd" ? 6 : -1));
+  s.centre_points = static_cast<int>(
+      r.integer(centre_key, s.design == "ccd" ? 6 : -1, -1000, doe::kMaxCentrePoints));
   if (r.has(centre_key) && s.centre_points < 0) r.fail(centre_key, "must not be negative");
-  s.fraction = static_cast<int>(r.integer("fraction", 0));
+  s.fraction = static_cast<int>(r.integer("fraction", 0, -1000, 1000));
   if (s.fraction < 0) r.fail("fraction", "must not be negative");
   s.reduce = r.boolean("reduce", true);
   s.reduce_alpha = r.positive("reduce_alpha", 0.05);
@@ -178,7 +180,7 @@ void parse_target(const YamlReader& r, CalibrationConfig& c) {
   c.target.angle = r.positive("angle");
   if (c.target.angle >= 90.0) r.fail("angle", "is an angle of repose in degrees, below 90");
   c.target.tolerance = r.positive("tolerance", c.target.tolerance);
-  c.target.solutions = static_cast<int>(r.integer("solutions", 5));
+  c.target.solutions = static_cast<int>(r.integer("solutions", 5, -1000, 1000));
   if (c.target.solutions < 1) r.fail("solutions", "must be at least 1");
   const long long seed = r.integer("seed", 1);
   if (seed < 0) r.fail("seed", "must not be negative");
@@ -189,7 +191,7 @@ void parse_measure(const YamlReader& r, CalibrationConfig& c) {
   r.allow_only({"directions", "fit_range", "first_azimuth", "bin_width", "strip_half_width",
                 "apex_fraction"});
   ReposeOptions& m = c.measure;
-  m.directions = static_cast<int>(r.integer("directions", 4));
+  m.directions = static_cast<int>(r.integer("directions", 4, -1000, kMaxDirections));
   if (m.directions < 4) r.fail("directions", "must be at least 4");
   if (r.has("fit_range")) {
     const YamlReader fr = r.child("fit_range");

@@ -31,6 +31,7 @@ std::vector<std::vector<int>> box_behnken_blocks(int k) {
 Design box_behnken(int k, int centre_points, const std::vector<std::string>& names) {
   const auto blocks = box_behnken_blocks(k);
   if (centre_points < 0) centre_points = box_behnken_default_centre_points(k);
+  check_centre_points("Box-Behnken", centre_points);
   int edge_runs = 0;
   for (const auto& b : blocks) edge_runs += 1 << b.size();
   Eigen::MatrixXd coded = Eigen::MatrixXd::Zero(edge_runs + centre_points, k);

@@ -41,7 +41,7 @@ double alpha_value(const Alpha& alpha, int factorial_points) {
 Design central_composite(int k, const Alpha& alpha, int centre_points, int fraction,
                          const std::vector<std::string>& names) {
   if (k < 2) throw Error("central composite: need at least 2 factors");
-  if (centre_points < 0) throw Error("central composite: centre points must be >= 0");
+  check_centre_points("central composite", centre_points);
   const Design core = fraction == 0 ? full_factorial(k) : fractional_factorial(k, fraction);
   const int f = core.runs();
   const double a = alpha_value(alpha, f);

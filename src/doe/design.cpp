@@ -57,8 +57,15 @@ Design make_design(std::string kind, std::vector<std::string> factors, Eigen::Ma
   return d;
 }
 
+void check_centre_points(const char* what, int count) {
+  if (count < 0 || count > kMaxCentrePoints) {
+    throw Error(std::string(what) + ": centre points must be 0 to " +
+                std::to_string(kMaxCentrePoints) + ", not " + std::to_string(count));
+  }
+}
+
 Design with_centre_points(Design d, int count) {
-  if (count < 0) throw Error("the number of centre points must be >= 0");
+  check_centre_points("design", count);
   const Eigen::Index n = d.coded.rows();
   Eigen::MatrixXd coded = Eigen::MatrixXd::Zero(n + count, d.coded.cols());
   coded.topRows(n) = d.coded;

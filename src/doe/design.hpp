@@ -45,6 +45,12 @@ Design make_design(std::string kind, std::vector<std::string> factors, Eigen::Ma
 // Appends `count` centre points (all factors at coded 0).
 Design with_centre_points(Design d, int count);
 
+// Most centre points a design takes: they only estimate the pure error, which a few dozen
+// already do; beyond this a count is a typing mistake (and would allocate without bound).
+inline constexpr int kMaxCentrePoints = 1000;
+// Throws Error unless 0 <= count <= kMaxCentrePoints; `what` names the design.
+void check_centre_points(const char* what, int count);
+
 // The same runs in a random order determined by `seed` (std::mt19937_64,
 // Fisher-Yates); standard_order and point_types travel with their runs.
 Design randomized(const Design& d, std::uint64_t seed);

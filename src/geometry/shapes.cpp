@@ -30,6 +30,18 @@ void require_segments(const char* parameter, int segments) {
         "both axes)");
 }
 
+// Checked before anything is allocated: a mistyped count (segments: 2000000000) is an error,
+// not a std::bad_alloc or a machine that swaps for an hour.
+void require_triangles(const char* shape, double triangles) {
+  if (triangles > kMaxShapeTriangles) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer,
+                  "%s: these divisions give %.4g triangles, more than %.4g; lower them", shape,
+                  triangles, kMaxShapeTriangles);
+    throw std::invalid_argument(buffer);
+  }
+}
+
 std::uint32_t add_vertex(TriangleMesh& mesh, const Vec3& p) {
   mesh.vertices.push_back(p);
   return static_cast<std::uint32_t>(mesh.vertices.size() - 1);
@@ -169,6 +181,8 @@ TriangleMesh make_plate(const PlateParams& p) {
   require_positive("plate.thickness", p.thickness);
   if (p.divisions_length < 1) bad("plate.divisions_length", p.divisions_length, "must be >= 1");
   if (p.divisions_width < 1) bad("plate.divisions_width", p.divisions_width, "must be >= 1");
+  const double cells_x = p.divisions_length, cells_y = p.divisions_width;
+  require_triangles("plate", 4.0 * (cells_x * cells_y + cells_x + cells_y));
   const double x0 = -0.5 * p.length, y0 = -0.5 * p.width, z0 = -p.thickness;
   const Vec3 dx{p.length, 0, 0}, dy{0, p.width, 0}, dz{0, 0, p.thickness};
   const int nx = p.divisions_length, ny = p.divisions_width;
@@ -252,6 +266,7 @@ TriangleMesh make_cylinder(const CylinderParams& p) {
   require_positive("cylinder.radius", p.radius);
   require_positive("cylinder.height", p.height);
   require_segments("cylinder.segments", p.segments);
+  require_triangles("cylinder", 4.0 * p.segments);
   return loft({ellipse_ring(p.segments, p.radius, p.radius, p.height),
                ellipse_ring(p.segments, p.radius, p.radius, 0.0)},
               Cap::centre, Cap::centre);
@@ -263,6 +278,7 @@ TriangleMesh make_funnel(const FunnelParams& p) {
   require_positive("funnel.height", p.height);
   require_segments("funnel.segments", p.segments);
   if (p.rings < 1) bad("funnel.rings", p.rings, "must be >= 1");
+  require_triangles("funnel", 2.0 * p.segments * static_cast<double>(p.rings));
   std::vector<std::vector<Vec3>> rings;
   for (int j = 0; j <= p.rings; ++j) {
     const double f = static_cast<double>(j) / p.rings;  // 0 at the mouth, 1 at the outlet
@@ -297,6 +313,7 @@ TriangleMesh make_cone_punch(const ConePunchParams& p) {
   require_positive("cone_punch.width", d.width);
   require_positive("cone_punch.thickness", d.thickness);
   require_segments("cone_punch.segments", p.segments);
+  require_triangles("cone_punch", 4.0 * p.segments);
   if (!(p.tip_length > 0.0) || !(p.tip_length <= d.length))
     bad("cone_punch.tip_length", p.tip_length, "must be in (0, length]");
   const double a = 0.5 * d.width, b = 0.5 * d.thickness;
@@ -340,6 +357,7 @@ TriangleMesh make_bionic_punch(const BionicPunchParams& p) {
   if (!(p.tip_thickness >= 0.0) || !(p.tip_thickness <= d.thickness))
     bad("bionic_punch.tip_thickness", p.tip_thickness, "must be in [0, thickness]");
   if (p.stations < 2) bad("bionic_punch.stations", p.stations, "must be >= 2");
+  require_triangles("bionic_punch", 8.0 * (static_cast<double>(p.stations) + 1.0));
   const double x_min = p.curve.minimum_x();
   if (!(p.curve(0.0) > p.curve(x_min)))
     throw std::invalid_argument("bionic_punch.curve: f(0) must exceed f(x_min)");

@@ -11,6 +11,11 @@
 
 namespace clod {
 
+/// Most triangles a generated shape may have (the divisions, segments, rings and stations are
+/// checked against it before anything is allocated). The study's shapes have at most ~4,000;
+/// ten million take about a gigabyte with the contact search's grid.
+inline constexpr double kMaxShapeTriangles = 1e7;
+
 // ---- plate -----------------------------------------------------------------------------------
 
 struct PlateParams {

@@ -40,7 +40,7 @@ void read_seeder(const YamlReader& r, SeederParams& s) {
   s.slip = r.number("slip", s.slip);
   s.bottom_time = r.positive("bottom_time", s.bottom_time);
   s.inclination = r.positive("inclination_deg", s.inclination / kDeg) * kDeg;
-  s.punches = static_cast<int>(r.integer("punches", s.punches));
+  s.punches = static_cast<int>(r.integer("punches", s.punches, -1000, 100));
   if (s.punches < 1) r.fail("punches", "must be >= 1");
   s.lead_time = r.non_negative("lead_time", s.lead_time);
   s.after_exit = r.non_negative("after_exit", s.after_exit);
@@ -114,7 +114,7 @@ HoleformExperiment load_holeform_experiment(const std::string& path,
     x.output.section_half_width = o.positive("section_half_width", x.output.section_half_width);
     x.output.vtk = o.boolean("vtk", x.output.vtk);
   }
-  x.threads = static_cast<int>(top.integer("threads", 0));
+  x.threads = static_cast<int>(top.integer("threads", 0, 0, 4096));
   return x;
 }
 

@@ -1,5 +1,6 @@
 #include "io/mesh_builder.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -21,7 +22,14 @@ class ShapeParams {
     const auto it = values_.find(key);
     return it == values_.end() ? fallback : it->second;
   }
-  int count(const char* key, int fallback) { return static_cast<int>(get(key, fallback)); }
+  int count(const char* key, int fallback) {
+    const double v = get(key, fallback);
+    // Within an int (the shape checks its own bounds and its triangle count).
+    if (!(v >= -1e9 && v <= 1e9) || v != std::floor(v)) {
+      throw SceneError(spec_.where + ".shape." + key + ": expected a whole number up to 10^9");
+    }
+    return static_cast<int>(v);
+  }
   void finish() const {
     for (const auto& [key, value] : values_) {
       if (!used_.count(key)) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "io/mesh_builder.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
+#include "io/scene_limits.hpp"
 #include "particles/box_fill.hpp"
 #include "solver/time_step.hpp"
 
@@ -70,24 +72,45 @@ void add_walls(const SceneSpec& scene, const MaterialIndex& index, std::vector<P
   }
 }
 
-std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const MaterialIndex& index) {
-  std::vector<ParticleSpec> out;
+/// Where a scene particle comes from, to name it in messages: particles[source], the
+/// index-th particle of that entry (a CSV row carries its id in the file).
+struct ParticleOrigin {
+  std::uint32_t source = 0;
+  std::uint32_t index = 0;
+  std::int64_t csv_id = -1;
+};
+
+struct CollectedParticles {
+  std::vector<ParticleSpec> specs;
+  std::vector<ParticleOrigin> origins;
+};
+
+CollectedParticles collect_particles(const SceneSpec& scene, const MaterialIndex& index) {
+  CollectedParticles collected;
+  std::vector<ParticleSpec>& out = collected.specs;
+  auto origin = [&](std::size_t source, std::size_t i, std::int64_t csv_id = -1) {
+    collected.origins.push_back(
+        {static_cast<std::uint32_t>(source), static_cast<std::uint32_t>(i), csv_id});
+  };
   for (std::size_t k = 0; k < scene.particles.size(); ++k) {
     const ParticleSourceSpec& src = scene.particles[k];
     switch (src.kind) {
       case ParticleSourceSpec::Kind::kSingle:
         out.push_back({src.position, src.velocity, src.angular_velocity, src.radius,
                        index.find(src.material, src.where + ".material"), src.tag});
+        origin(k, 0);
         break;
       case ParticleSourceSpec::Kind::kCsv: {
         const int override_material =
             src.material.empty() ? -1 : index.find(src.material, src.where + ".material");
+        std::size_t row_index = 0;
         for (const CsvParticle& row : read_particle_csv_last_time(src.csv_path)) {
           const int material = override_material >= 0
                                    ? override_material
                                    : index.find(row.material, src.csv_path + ": column 'material'");
           out.push_back({row.position, row.velocity, row.angular_velocity, row.radius, material,
                          src.tag >= 0 ? src.tag : row.tag});
+          origin(k, row_index++, row.id);
         }
         break;
       }
@@ -104,6 +127,7 @@ std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const Materi
         request.count = src.count;
         request.size = src.size;
         request.seed = src.seed.value_or(scene.simulation.seed * 1000003ULL + k);
+        request.stop_at_first_failure = true;  // one that fails is an error: do not try the rest
         const BoxFillResult fill = fill_box(request, centres, radii);
         if (fill.failed > 0) {
           throw SceneError(
@@ -114,12 +138,98 @@ std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const Materi
         const int material = index.find(src.material, src.where + ".material");
         for (std::size_t p = 0; p < fill.centres.size(); ++p) {
           out.push_back({fill.centres[p], src.velocity, {}, fill.radii[p], material, src.tag});
+          origin(k, p);
         }
         break;
       }
     }
   }
-  return out;
+  return collected;
+}
+
+/// "particles[1]", "particles[2] (particle 17 of its box)",
+/// "particles[0] (bed.csv, data row 14, id 5120)".
+std::string describe_origin(const SceneSpec& scene, const ParticleOrigin& o) {
+  const ParticleSourceSpec& src = scene.particles[o.source];
+  const std::string entry = "particles[" + std::to_string(o.source) + "]";
+  switch (src.kind) {
+    case ParticleSourceSpec::Kind::kSingle:
+      return entry;
+    case ParticleSourceSpec::Kind::kCsv:
+      return entry + " (" + std::filesystem::path(src.csv_path).filename().string() +
+             ", data row " + std::to_string(o.index + 1) + ", id " + std::to_string(o.csv_id) + ")";
+    case ParticleSourceSpec::Kind::kBox:
+      return entry + " (particle " + std::to_string(o.index) + " of its box)";
+  }
+  return entry;
+}
+
+/// Refuses particle counts the machine cannot hold and radii beyond kMaxRadius before anything
+/// is allocated; returns the particles the factories will insert (estimated for a mass).
+double check_requested_sizes(const SceneSpec& scene, const MaterialIndex& index,
+                             const MaterialTable& table, std::size_t planes) {
+  auto too_large = [&](const std::string& where, double r) {
+    throw SceneError(where + ": a radius of " + fixed(r) +
+                     " m is larger than any particle Clod simulates (" + fixed(kMaxRadius) +
+                     " m); radii are in metres (a 1.5 mm grain is 1.5e-3)");
+  };
+  double total = 0.0, largest = 0.0;
+  std::string largest_where;
+  auto count = [&](double n, const std::string& where) {
+    total += n;
+    if (n > largest) {
+      largest = n;
+      largest_where = where;
+    }
+  };
+  for (const ParticleSourceSpec& src : scene.particles) {
+    if (src.kind == ParticleSourceSpec::Kind::kSingle) {
+      if (src.radius > kMaxRadius) too_large(src.where + ".radius", src.radius);
+      count(1.0, src.where);
+    } else if (src.kind == ParticleSourceSpec::Kind::kBox) {
+      if (src.size.max_radius() > kMaxRadius)
+        too_large(src.where + ".radius", src.size.max_radius());
+      count(static_cast<double>(src.count), src.where + ".count");
+    }
+  }
+  double factories = 0.0;
+  for (const FactorySceneSpec& f : scene.factories) {
+    if (f.spec.size.max_radius() > kMaxRadius)
+      too_large(f.where + ".radius", f.spec.size.max_radius());
+    FactorySpec spec = f.spec;
+    spec.density = table.material(index.find(f.material, f.where + ".material")).density;
+    const double n = factory_particle_estimate(spec);
+    factories += n;
+    count(n, f.where + (spec.count > 0 ? ".count" : ".mass"));
+  }
+  if (largest > 0.0) check_particle_memory(total, planes, largest_where);
+  return factories;
+}
+
+void check_collected_radii(const SceneSpec& scene, const CollectedParticles& collected) {
+  for (std::size_t i = 0; i < collected.specs.size(); ++i) {
+    const double r = collected.specs[i].radius;
+    if (!(r <= kMaxRadius)) {
+      throw SceneError(scene.file + ": " + describe_origin(scene, collected.origins[i]) +
+                       ": a radius of " + fixed(r) +
+                       " m is larger than any particle Clod simulates (" + fixed(kMaxRadius) +
+                       " m); radii are in metres (a 1.5 mm grain is 1.5e-3)");
+    }
+  }
+}
+
+/// Refuses a run of more particle-steps than any machine makes in decades: a mistake.
+void check_run_length(const SceneSpec& scene, const BuiltScene& built, double particles) {
+  const double steps = built.end_time / built.time_step;
+  if (!std::isfinite(steps)) return;  // the step count itself is refused by the run
+  const double work = steps * particles;
+  if (work > kMaxParticleSteps) {
+    throw SceneError(scene.file + ": simulation.end_time: " + fixed(steps) + " steps of " +
+                     fixed(particles) + " particles are " + fixed(work) +
+                     " particle-steps, about " + fixed(work / 1e8 / 3.156e7) +
+                     " years even at 10^8 particle-steps/s; shorten end_time, coarsen the "
+                     "particles or lower their count");
+  }
 }
 
 }  // namespace
@@ -143,7 +253,13 @@ BuiltScene build_scene(const SceneSpec& scene) {
   built.material_names = index.names();
   std::vector<PlaneWall> walls;
   add_walls(scene, index, walls, built.wall_names);
-  const std::vector<ParticleSpec> particles = collect_particles(scene, index);
+  // Counts and sizes against the machine before the box fills and CSV files allocate.
+  const double factory_particles = check_requested_sizes(scene, index, table, walls.size());
+  const CollectedParticles collected = collect_particles(scene, index);
+  const std::vector<ParticleSpec>& particles = collected.specs;
+  check_particle_memory(static_cast<double>(particles.size()) + factory_particles, walls.size(),
+                        scene.file + ": particles: and factories:");
+  check_collected_radii(scene, collected);
 
   // Every pair of materials that can meet needs interaction parameters.
   std::set<int> particle_materials, wall_materials;
@@ -233,6 +349,7 @@ BuiltScene build_scene(const SceneSpec& scene) {
     built.time_step = sim.rayleigh_fraction * built.rayleigh_time;
   }
   built.end_time = sim.end_time;
+  check_run_length(scene, built, static_cast<double>(particles.size()) + factory_particles);
 
   SimulationSettings settings;
   settings.time_step = built.time_step;

@@ -145,8 +145,7 @@ SimulationSpec parse_simulation(const YamlReader& r) {
   if (seed < 0) r.fail("seed", "must not be negative");
   s.seed = static_cast<std::uint64_t>(seed);
   s.skin = r.non_negative("skin", 0.0);
-  s.sort_every = static_cast<int>(r.integer("sort_every", 20));
-  if (s.sort_every < 1) r.fail("sort_every", "must be at least 1");
+  s.sort_every = static_cast<int>(r.integer("sort_every", 20, 1, 1000000));
   if (r.has("stop")) {
     const YamlReader stop = r.child("stop");
     stop.allow_only(

@@ -127,6 +127,16 @@ long long YamlReader::integer(const char* key, long long fallback) const {
   return value;
 }
 
+long long YamlReader::integer(const char* key, long long fallback, long long min,
+                              long long max) const {
+  const long long value = integer(key, fallback);
+  if (value < min || value > max) {
+    child(key).fail("must be between " + std::to_string(min) + " and " + std::to_string(max) +
+                    ", got " + std::to_string(value));
+  }
+  return value;
+}
+
 bool YamlReader::boolean(const char* key, bool fallback) const {
   if (!has(key)) return fallback;
   const YamlReader c = child(key);

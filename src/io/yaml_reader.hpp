@@ -43,6 +43,9 @@ class YamlReader {
   double positive(const char* key, double fallback) const;
   double non_negative(const char* key, double fallback) const;
   long long integer(const char* key, long long fallback) const;
+  /// A count-like whole number that must lie in [min, max] (a bound keeps a typing mistake
+  /// from allocating without end, and the value within an int).
+  long long integer(const char* key, long long fallback, long long min, long long max) const;
   bool boolean(const char* key, bool fallback) const;
   std::string text(const char* key) const;  ///< required
   std::string text(const char* key, const std::string& fallback) const;

@@ -29,14 +29,20 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
   double size = min_cell_size;
   const double max_cells = std::max(8.0 * static_cast<double>(n) + 1000.0, 2097152.0);
   for (;;) {
+    // Counted in double: particles far apart (1e20 m) give more cells per axis than an int
+    // holds, until the size has grown.
     double total = 1.0;
+    std::array<double, 3> dims{};
     for (int a = 0; a < 3; ++a) {
       const double extent = hi[a] - lo[a];
-      dims_[a] = domain.periodic[a] ? std::max(1, static_cast<int>(std::floor(extent / size)))
-                                    : static_cast<int>(std::floor(extent / size)) + 1;
-      total *= dims_[a];
+      dims[a] = domain.periodic[a] ? std::max(1.0, std::floor(extent / size))
+                                   : std::floor(extent / size) + 1.0;
+      total *= dims[a];
     }
-    if (total <= max_cells) break;
+    if (total <= max_cells || !std::isfinite(size)) {
+      for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int>(std::clamp(dims[a], 1.0, max_cells));
+      break;
+    }
     size *= std::cbrt(total / max_cells) * 1.01;
   }
   for (int a = 0; a < 3; ++a) {

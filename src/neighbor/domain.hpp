@@ -3,6 +3,7 @@
 // Periodic axes wrap positions into [min, max); on bounded non-periodic axes a particle that
 // leaves the box is removed and counted as lost (as LIGGGHTS' `thermo_modify lost ignore`).
 #include <array>
+#include <cmath>
 
 #include "math/vec3.hpp"
 
@@ -36,6 +37,12 @@ struct Domain {
     for (int a = 0; a < 3; ++a) {
       if (!periodic[a]) continue;
       const double length_a = max[a] - min[a];
+      // Many periods away (a particle placed far off) in one step: a length at a time would
+      // take forever, or never end once the length is below the position's resolution.
+      if (!(std::abs(x[a] - min[a]) <= 4.0 * length_a)) {
+        x[a] = min[a] + std::fmod(x[a] - min[a], length_a);
+        if (x[a] < min[a]) x[a] += length_a;
+      }
       while (x[a] >= max[a]) x[a] -= length_a;
       while (x[a] < min[a]) x[a] += length_a;
     }

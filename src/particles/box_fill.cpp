@@ -110,7 +110,13 @@ BoxFillResult fill_box(const BoxFillRequest& request, std::span<const Vec3> exis
         placed = true;
       }
     }
-    if (!placed) ++result.failed;
+    if (!placed) {
+      ++result.failed;
+      if (request.stop_at_first_failure) {
+        result.failed = request.count - result.centres.size();
+        break;
+      }
+    }
   }
   return result;
 }

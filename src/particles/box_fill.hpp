@@ -15,6 +15,9 @@ struct BoxFillRequest {
   SizeDistribution size;
   std::uint64_t seed = 1;
   int attempts_per_particle = 1000;
+  /// Give up at the first sphere that finds no place (the rest are counted as failed): a
+  /// caller that treats any failure as an error need not wait for the others to fail too.
+  bool stop_at_first_failure = false;
 };
 
 struct BoxFillResult {
