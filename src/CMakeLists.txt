@@ -11,6 +11,7 @@ add_library(clod_engine STATIC
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   solver/simulation.cpp
+  solver/initial_state.cpp
   solver/mesh_contacts.cpp
   solver/time_step.cpp
   motion/prescribed_motion.cpp

@@ -12,6 +12,7 @@
 #include "io/scene_error.hpp"
 #include "io/scene_limits.hpp"
 #include "particles/box_fill.hpp"
+#include "solver/initial_state.hpp"
 #include "solver/time_step.hpp"
 
 namespace clod {
@@ -164,6 +165,95 @@ std::string describe_origin(const SceneSpec& scene, const ParticleOrigin& o) {
   return entry;
 }
 
+/// "walls[0] (box, the face x = min)" for plane w of the scene's walls.
+std::string describe_plane(const SceneSpec& scene, std::size_t plane) {
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const std::size_t planes = scene.walls[k].type == WallSpec::Type::kBox ? 6 : 1;
+    if (plane < first + planes) {
+      const std::string entry = "walls[" + std::to_string(k) + "]";
+      if (planes == 1) return entry;
+      const std::size_t face = plane - first;
+      return entry + ", the box's face " + std::string(1, "xyz"[face / 2]) +
+             (face % 2 == 0 ? " = min" : " = max");
+    }
+    first += planes;
+  }
+  return "wall plane " + std::to_string(plane);
+}
+
+/// Refuses a starting state with deep overlaps, particles behind walls or inside tools, or
+/// coincident particles (see solver/initial_state.hpp), naming the worst ones and the fix.
+void check_initial_state(const SceneSpec& scene, const Simulation& sim,
+                         const std::vector<ParticleOrigin>& origins,
+                         const std::vector<bool>& closed) {
+  const double limit = scene.simulation.initial_overlap;
+  const InitialStateReport report = inspect_initial_state(
+      sim.particles(), sim.domain(), sim.walls(), sim.meshes(), sim.materials(), limit, closed);
+  if (report.ok()) return;
+  const bool relaxed = scene.simulation.relax_overlaps.has_value();
+  if (relaxed && report.only_overlaps()) return;
+  const Particles& p = sim.particles();
+  // Slots are still the order of the scene's particles (no rebuild yet); ids equal slots.
+  auto name = [&](std::size_t slot) {
+    return "particle " + std::to_string(p.id[slot]) + " = " +
+           (slot < origins.size() ? describe_origin(scene, origins[slot]) : std::string("?"));
+  };
+  auto at = [&](std::size_t slot) {
+    const Vec3& x = p.position[slot];
+    return "(" + fixed(x.x) + ", " + fixed(x.y) + ", " + fixed(x.z) + ")";
+  };
+  std::string list;
+  for (const InitialFinding& f : report.findings) {
+    list += "\n  - ";
+    switch (f.kind) {
+      case InitialFinding::Kind::kCoincident:
+        list += name(f.particle) + " and " + name(f.other) + " are at the same point " +
+                at(f.particle) + ": remove the duplicate";
+        break;
+      case InitialFinding::Kind::kBehindWall:
+        list += name(f.particle) + " at " + at(f.particle) + " lies outside " +
+                describe_plane(scene, f.other) + ", its centre " + fixed(f.overlap) +
+                " m behind the plane: move it to the particles' side or move the wall";
+        break;
+      case InitialFinding::Kind::kInsideMesh:
+        list += name(f.particle) + " at " + at(f.particle) + " lies inside the solid mesh '" +
+                sim.meshes()[f.other].name + "': move the tool (translate) or the particle";
+        break;
+      case InitialFinding::Kind::kPair:
+        list += name(f.particle) + " and " + name(f.other) + " overlap by " + fixed(f.overlap) +
+                " m, " + fixed(100.0 * f.fraction) + " % of the smaller radius";
+        break;
+      case InitialFinding::Kind::kWall:
+        list += name(f.particle) + " overlaps " + describe_plane(scene, f.other) + " by " +
+                fixed(f.overlap) + " m, " + fixed(100.0 * f.fraction) + " % of its radius";
+        break;
+      case InitialFinding::Kind::kMesh:
+        list += name(f.particle) + " overlaps mesh '" + sim.meshes()[f.other].name + "' by " +
+                fixed(f.overlap) + " m, " + fixed(100.0 * f.fraction) + " % of its radius";
+        break;
+    }
+  }
+  if (report.count > report.findings.size()) {
+    list += "\n  - ... " + std::to_string(report.count - report.findings.size()) + " more";
+  }
+  std::string fix;
+  if (report.overlaps > 0) {
+    fix =
+        "\nReleased in the first step, an overlap this deep throws the particles apart at high "
+        "speed. Move them apart (a particle listed twice? a radius or a position in the wrong "
+        "unit?), accept deeper overlaps with simulation.initial_overlap (now " +
+        fixed(limit) +
+        ", a fraction of the smaller radius), or push them apart slowly first with "
+        "simulation.relax_overlaps: {time: 0.01, max_speed: 0.1}";
+    if (!report.only_overlaps()) fix += " (which cannot help the particles outside walls or tools)";
+    fix += ".";
+  }
+  throw SceneError(scene.file + ": particles: the starting state is not physical (" +
+                   std::to_string(report.count) + " problem" + (report.count == 1 ? "" : "s") +
+                   "):" + list + fix);
+}
+
 /// Refuses particle counts the machine cannot hold and radii beyond kMaxRadius before anything
 /// is allocated; returns the particles the factories will insert (estimated for a mass).
 double check_requested_sizes(const SceneSpec& scene, const MaterialIndex& index,
@@ -229,6 +319,33 @@ void check_run_length(const SceneSpec& scene, const BuiltScene& built, double pa
                      " particle-steps, about " + fixed(work / 1e8 / 3.156e7) +
                      " years even at 10^8 particle-steps/s; shorten end_time, coarsen the "
                      "particles or lower their count");
+  }
+}
+
+/// A particle that starts faster than the time step can follow is refused before the run:
+/// it would cross more than simulation.max_step_motion of its radius in the first step.
+void check_initial_speeds(const SceneSpec& scene, const CollectedParticles& collected,
+                          const std::vector<FactorySpec>& factories, double dt) {
+  const double limit = scene.simulation.max_step_motion;
+  if (!(limit > 0.0)) return;
+  auto refuse = [&](const std::string& where, double speed, double r) {
+    throw SceneError(where + ": an initial speed of " + fixed(speed) +
+                     " m/s moves a particle of radius " + fixed(r) + " m by " +
+                     fixed(speed * dt / r) + " of its radius in one time step (" + fixed(dt) +
+                     " s); more than simulation.max_step_motion (" + fixed(limit) +
+                     ") cannot be resolved: it passes through particles and thin tool walls "
+                     "(tunnelling). Lower the speed or the time step");
+  };
+  for (std::size_t i = 0; i < collected.specs.size(); ++i) {
+    const ParticleSpec& p = collected.specs[i];
+    const double speed = norm(p.velocity);
+    if (speed * dt > limit * p.radius) {
+      refuse(scene.file + ": " + describe_origin(scene, collected.origins[i]), speed, p.radius);
+    }
+  }
+  for (std::size_t k = 0; k < factories.size(); ++k) {
+    const double speed = norm(factories[k].velocity), r = factories[k].size.min_radius();
+    if (speed * dt > limit * r) refuse(scene.factories[k].where + ".velocity", speed, r);
   }
 }
 
@@ -350,12 +467,17 @@ BuiltScene build_scene(const SceneSpec& scene) {
   }
   built.end_time = sim.end_time;
   check_run_length(scene, built, static_cast<double>(particles.size()) + factory_particles);
+  check_initial_speeds(scene, collected, factories, built.time_step);
 
   SimulationSettings settings;
   settings.time_step = built.time_step;
   settings.gravity = sim.gravity;
   settings.skin = sim.skin;
   settings.sort_every = sim.sort_every;
+  if (sim.relax_overlaps) {
+    settings.relax_time = sim.relax_overlaps->time;
+    settings.relax_speed = sim.relax_overlaps->max_speed;
+  }
   built.simulation =
       std::make_unique<Simulation>(std::move(table), scene.domain, std::move(walls), settings);
   for (const ParticleSpec& p : particles) {
@@ -367,7 +489,12 @@ BuiltScene build_scene(const SceneSpec& scene) {
     built.simulation->add_particle(p);
   }
   for (const FactorySpec& f : factories) built.simulation->add_factory(f);
-  for (MeshBody& m : meshes) built.simulation->add_mesh(std::move(m));
+  std::vector<bool> closed;
+  for (MeshBody& m : meshes) {
+    closed.push_back(check_closed_and_oriented(m.local).ok);
+    built.simulation->add_mesh(std::move(m));
+  }
+  check_initial_state(scene, *built.simulation, collected.origins, closed);
   return built;
 }
 

@@ -134,7 +134,8 @@ void check_clog_mesh(const SceneSpec& scene) {
 
 SimulationSpec parse_simulation(const YamlReader& r) {
   r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
-                "seed", "skin", "sort_every", "stop"});
+                "seed", "skin", "sort_every", "stop", "initial_overlap", "relax_overlaps",
+                "max_step_motion"});
   SimulationSpec s;
   if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
   s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
@@ -163,6 +164,20 @@ SimulationSpec parse_simulation(const YamlReader& r) {
     spec.check_interval = stop.non_negative("check_interval", 0.0);
     s.stop = spec;
   }
+  s.initial_overlap = r.positive("initial_overlap", s.initial_overlap);
+  if (s.initial_overlap > 1.0) {
+    r.fail("initial_overlap",
+           "is a fraction of the smaller radius, at most 1 (deeper overlaps: relax_overlaps)");
+  }
+  if (r.has("relax_overlaps")) {
+    const YamlReader relax = r.child("relax_overlaps");
+    relax.allow_only({"time", "max_speed"});
+    RelaxSpec spec;
+    spec.time = relax.positive("time");
+    spec.max_speed = relax.positive("max_speed", spec.max_speed);
+    s.relax_overlaps = spec;
+  }
+  s.max_step_motion = r.non_negative("max_step_motion", s.max_step_motion);
   return s;
 }
 

@@ -39,6 +39,14 @@ struct StopSpec {
   std::optional<ClogSpec> clog;              ///< clog detection; empty = none
 };
 
+/// Accepts initial overlaps deeper than simulation.initial_overlap and pushes them apart
+/// first: until `time` every particle's speed is capped at `max_speed` (its spin at
+/// max_speed / radius), so the stored elastic energy leaves slowly instead of in one step.
+struct RelaxSpec {
+  double time = 0.0;       ///< s
+  double max_speed = 0.1;  ///< m/s
+};
+
 struct SimulationSpec {
   std::optional<double> time_step;     ///< s; empty = auto (rayleigh_fraction x T_R)
   double rayleigh_fraction = 0.2;      ///< used by auto
@@ -49,6 +57,11 @@ struct SimulationSpec {
   double skin = 0.0;                   ///< m; 0 = 20 % of the smallest radius
   int sort_every = 20;                 ///< spatial sort every this many neighbour rebuilds
   std::optional<StopSpec> stop;        ///< settle criterion; empty = run to end_time
+  /// Deepest initial overlap accepted, as a fraction of the smaller radius (particle-particle)
+  /// or of the particle's radius (wall, mesh). A settled soil bed has up to ~8 %.
+  double initial_overlap = 0.2;
+  std::optional<RelaxSpec> relax_overlaps;  ///< empty = deeper overlaps are refused
+  double max_step_motion = 0.5;  ///< fraction of its radius a particle may move in a step; 0 = off
 };
 
 struct InteractionSpec {

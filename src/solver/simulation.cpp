@@ -18,6 +18,13 @@ constexpr std::size_t kWallBlock = 1024;
 // Below this many particles a parallel region costs more than it saves.
 constexpr std::size_t kParallelMinimum = 2048;
 
+/// The relaxation's cap: speed at most `speed`, spin at most speed / r.
+inline void cap_speed(Vec3& v, Vec3& w, double speed, double r) {
+  const double v2 = norm2(v), w2 = norm2(w), spin = speed / r;
+  if (v2 > speed * speed) v *= speed / std::sqrt(v2);
+  if (w2 > spin * spin) w *= spin / std::sqrt(w2);
+}
+
 /// The two largest of a set of values (an OpenMP reduction: the result does not depend on the
 /// order, so neither on the thread count).
 struct TopTwo {
@@ -309,10 +316,13 @@ void Simulation::step() {
   {
     ScopedPhase phase(timers_.integrate);
     const Vec3* x0 = reference_position_.data();
+    const bool relax = time_ < settings_.relax_time;
+    const double relax_speed = settings_.relax_speed;
 #pragma omp parallel for reduction(top_two : moved) schedule(static) if (n > kParallelMinimum)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
       p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
+      if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, p.radius[i]);
       p.position[i] += dt * p.velocity[i];
       const double d2 = norm2(p.position[i] - x0[i]);
       // NaN compares false: map it above any real value so a broken state cannot hide.
@@ -335,6 +345,12 @@ void Simulation::step() {
   const bool tool_rebuild = n > 0 && tool_moved + first > skin_;
   if (pending_insertions_ || first + second > skin_ || tool_rebuild) rebuild();
   compute_forces(dt, true);
+  if (time_ < settings_.relax_time) {
+    // The closing half kick of a deep overlap would undo the cap in the state that is written.
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      cap_speed(p.velocity[i], p.angular_velocity[i], settings_.relax_speed, p.radius[i]);
+    }
+  }
 }
 
 SimulationState Simulation::save_state() const {

@@ -47,6 +47,10 @@ struct SimulationSettings {
   Vec3 gravity{0, 0, -9.81};  ///< m/s^2
   double skin = 0.0;          ///< neighbour skin (m); 0 = adaptive, 20-100 % of the smallest radius
   int sort_every = 20;        ///< spatially sort particles every this many rebuilds
+  /// Until relax_time (s) every particle's speed is capped at relax_speed (m/s) and its spin at
+  /// relax_speed / radius, so that deep initial overlaps come apart slowly. 0 = no relaxation.
+  double relax_time = 0.0;
+  double relax_speed = 0.0;
 };
 
 class Simulation {
