@@ -12,6 +12,7 @@ add_library(clod_engine STATIC
   neighbor/neighbor_list.cpp
   solver/simulation.cpp
   solver/initial_state.cpp
+  solver/simulation_checks.cpp
   solver/mesh_contacts.cpp
   solver/time_step.cpp
   motion/prescribed_motion.cpp

@@ -42,6 +42,7 @@ clod_test(solver_tests
   solver/determinism_test.cpp
   solver/simulation_test.cpp
   solver/mesh_contact_test.cpp
+  solver/run_checks_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp

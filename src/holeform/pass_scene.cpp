@@ -54,8 +54,9 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
   const YAML::Node bed_sim = source["simulation"];
   // The checks' limits too: a bed that needed a larger initial_overlap starts each pass with the
   // same overlaps. Not relax_overlaps: a pass starts from the settled bed.
-  for (const char* key : {"time_step", "rayleigh_fraction", "allow_large_time_step", "gravity",
-                          "seed", "skin", "sort_every", "initial_overlap", "max_step_motion"}) {
+  for (const char* key :
+       {"time_step", "rayleigh_fraction", "allow_large_time_step", "gravity", "seed", "skin",
+        "sort_every", "initial_overlap", "max_step_motion", "max_energy_gain"}) {
     if (bed_sim[key]) sim[key] = bed_sim[key];
   }
   sim["end_time"] = layout.end_time - layout.start_time;

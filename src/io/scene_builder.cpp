@@ -474,6 +474,8 @@ BuiltScene build_scene(const SceneSpec& scene) {
   settings.gravity = sim.gravity;
   settings.skin = sim.skin;
   settings.sort_every = sim.sort_every;
+  settings.max_step_motion = sim.max_step_motion;
+  settings.max_energy_gain = sim.max_energy_gain;
   if (sim.relax_overlaps) {
     settings.relax_time = sim.relax_overlaps->time;
     settings.relax_speed = sim.relax_overlaps->max_speed;

@@ -135,7 +135,7 @@ void check_clog_mesh(const SceneSpec& scene) {
 SimulationSpec parse_simulation(const YamlReader& r) {
   r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
                 "seed", "skin", "sort_every", "stop", "initial_overlap", "relax_overlaps",
-                "max_step_motion"});
+                "max_step_motion", "max_energy_gain"});
   SimulationSpec s;
   if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
   s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
@@ -178,6 +178,12 @@ SimulationSpec parse_simulation(const YamlReader& r) {
     s.relax_overlaps = spec;
   }
   s.max_step_motion = r.non_negative("max_step_motion", s.max_step_motion);
+  s.max_energy_gain = r.non_negative("max_energy_gain", s.max_energy_gain);
+  if (s.max_energy_gain > 0.0 && s.max_energy_gain < 1.0) {
+    r.fail("max_energy_gain",
+           "must be at least 1 (the kinetic energy may always reach the energy put in), or 0 to "
+           "turn the check off");
+  }
   return s;
 }
 

@@ -61,7 +61,8 @@ struct SimulationSpec {
   /// or of the particle's radius (wall, mesh). A settled soil bed has up to ~8 %.
   double initial_overlap = 0.2;
   std::optional<RelaxSpec> relax_overlaps;  ///< empty = deeper overlaps are refused
-  double max_step_motion = 0.5;  ///< fraction of its radius a particle may move in a step; 0 = off
+  double max_step_motion = 0.5;   ///< fraction of its radius a particle may move in a step; 0 = off
+  double max_energy_gain = 10.0;  ///< kinetic energy / energy put in that stops a run; 0 = off
 };
 
 struct InteractionSpec {

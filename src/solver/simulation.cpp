@@ -59,6 +59,13 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   wall_history_.resize(particles_.size() * walls_.size());
   if (initialized_) reference_position_.push_back(spec.position);  // joins at the next rebuild
   pending_insertions_ = true;
+  if (energy_tracking_) {
+    // An inserted particle brings its kinetic energy, and may bind to others.
+    const Particles& p = particles_;
+    energy_budget_ += 0.5 * p.mass[slot] * norm2(p.velocity[slot]) +
+                      0.5 * p.inertia[slot] * norm2(p.angular_velocity[slot]) +
+                      cohesion_allowance(p.radius[slot]);
+  }
   return slot;
 }
 
@@ -70,6 +77,7 @@ void Simulation::initialize() {
   if (!factories_.empty()) insert_due_particles();
   rebuild();
   compute_forces(0.0, false);  // initial forces; contact history is not advanced
+  start_energy_budget();
 }
 
 double Simulation::smallest_radius() const {
@@ -97,17 +105,10 @@ double Simulation::adaptive_skin() const {
   return std::clamp(std::isfinite(wanted) ? wanted : ceiling, floor, ceiling);
 }
 
-void Simulation::check_finite(double worst_displacement2) const {
-  if (worst_displacement2 > 1e300) {
-    throw std::runtime_error("particle state became NaN or infinite at step " +
-                             std::to_string(step_) + " (t = " + std::to_string(time_) +
-                             " s): the time step is probably too large for these materials; "
-                             "use simulation.time_step: auto or a smaller value");
-  }
-}
-
 void Simulation::rebuild() {
   ScopedPhase phase(timers_.neighbor);
+  // Before the positions wrap: the displacements since the last rebuild are gravity's work.
+  if (energy_tracking_) check_energy();
   const std::size_t n = particles_.size();
   const std::size_t walls = walls_.size();
   for (Vec3& x : particles_.position) domain_.wrap(x);
@@ -160,6 +161,7 @@ void Simulation::rebuild() {
     }
   }
   neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
+  gravity_work_counted_ = 0.0;  // displacements count from the new reference positions
   if (!meshes_.empty()) {
     mesh_contacts_.build(particles_, meshes_, extra, old_slot, listed_count_);
   }
@@ -313,25 +315,40 @@ void Simulation::step() {
   // The two largest squared displacements since the last rebuild: a pair left out of the list
   // can come into range only once its two particles together moved more than the skin.
   TopTwo moved;
+  int too_fast = 0;
   {
     ScopedPhase phase(timers_.integrate);
     const Vec3* x0 = reference_position_.data();
+    // A step moves a particle more than max_step_motion x its radius r once |v|^2 > fast2 r^2.
+    const double fast2 = settings_.max_step_motion > 0.0
+                             ? settings_.max_step_motion * settings_.max_step_motion / (dt * dt)
+                             : INFINITY;
     const bool relax = time_ < settings_.relax_time;
     const double relax_speed = settings_.relax_speed;
-#pragma omp parallel for reduction(top_two : moved) schedule(static) if (n > kParallelMinimum)
+#pragma omp parallel for reduction(top_two                        \
+                                   : moved) reduction(|           \
+                                                      : too_fast) \
+    schedule(static) if (n > kParallelMinimum)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
       p.angular_velocity[i] += (0.5 * dt * p.inv_inertia[i]) * p.torque[i];
-      if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, p.radius[i]);
-      p.position[i] += dt * p.velocity[i];
-      const double d2 = norm2(p.position[i] - x0[i]);
-      // NaN compares false: map it above any real value so a broken state cannot hide.
-      moved.add(d2 <= 1e300 ? d2 : 1e301);
+      const double r = p.radius[i];
+      if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, r);
+      const Vec3 x = p.position[i] + dt * p.velocity[i];
+      const double d2 = norm2(x - x0[i]);
+      const bool fast = norm2(p.velocity[i]) > fast2 * r * r;
+      // NaN compares false: map it above any real value so a broken state cannot hide. A broken
+      // or too fast particle keeps its last position, which the reports inspect and name.
+      const bool finite = d2 <= 1e300;
+      p.position[i] = finite && !fast ? x : p.position[i];
+      moved.add(finite ? d2 : 1e301);
+      too_fast |= fast ? 1 : 0;
     }
   }
   time_ += dt;
   ++step_;
-  check_finite(moved.first);
+  if (moved.first > 1e300) report_non_finite();
+  if (too_fast != 0) report_fast_particle();
   // Likewise a tool and a particle together may move the skin before they could touch.
   double tool_moved = 0.0;
   if (!meshes_.empty()) {
@@ -350,6 +367,13 @@ void Simulation::step() {
     for (std::size_t i = 0; i < p.size(); ++i) {
       cap_speed(p.velocity[i], p.angular_velocity[i], settings_.relax_speed, p.radius[i]);
     }
+  }
+  if (energy_tracking_) {
+    add_tool_work(dt);
+    // Also between rebuilds: an instability that shakes particles in place moves none of them
+    // far enough for a rebuild. One pass over the particles every so many steps costs little.
+    constexpr std::int64_t kEnergyCheckSteps = 64;
+    if (step_ % kEnergyCheckSteps == 0) check_energy();
   }
 }
 
@@ -471,6 +495,7 @@ void Simulation::restore_state(SimulationState state) {
   pair_active_.assign(pairs, 0);
   pending_insertions_ = false;
   initialized_ = true;
+  start_energy_budget();  // anew: what entered before the checkpoint is not in it
 }
 
 std::size_t Simulation::active_pair_contacts() const {

@@ -6,6 +6,7 @@
 // Three parallel loops per step: few barriers, so a busy machine slows the run gracefully.
 // Every phase is timed into `timers`.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_history.hpp"
@@ -47,6 +48,15 @@ struct SimulationSettings {
   Vec3 gravity{0, 0, -9.81};  ///< m/s^2
   double skin = 0.0;          ///< neighbour skin (m); 0 = adaptive, 20-100 % of the smallest radius
   int sort_every = 20;        ///< spatially sort particles every this many rebuilds
+  /// A particle that moves more than this fraction of its radius in one step stops the run: its
+  /// contacts cannot be resolved and it can pass through particles and thin tool walls. 0 = off.
+  double max_step_motion = 0.5;
+  /// The run stops once the kinetic energy exceeds this many times all the energy that entered
+  /// (initial kinetic and elastic energy, an allowance for cohesion, gravity's and the tools'
+  /// work, inserted particles): only an unstable integration gets there. 0 = off, the default
+  /// here because code that writes velocities through particles() puts in energy the budget
+  /// cannot see; scenes turn it on (simulation.max_energy_gain, SimulationSpec).
+  double max_energy_gain = 0.0;
   /// Until relax_time (s) every particle's speed is capped at relax_speed (m/s) and its spin at
   /// relax_speed / radius, so that deep initial overlaps come apart slowly. 0 = no relaxation.
   double relax_time = 0.0;
@@ -120,7 +130,16 @@ class Simulation {
   double smallest_radius() const;
   void insert_due_particles();
   bool clear_of_tools(const Vec3& x, double r) const;
-  void check_finite(double worst_displacement2) const;
+  // Run-time checks (simulation_checks.cpp): the cold paths that explain a broken state.
+  [[noreturn]] void report_non_finite() const;
+  [[noreturn]] void report_fast_particle() const;
+  void start_energy_budget();
+  void add_tool_work(double dt);
+  /// Kinetic energy and gravity's work since the last rebuild (J), in one pass.
+  std::pair<double, double> kinetic_and_gravity_work() const;
+  void check_energy();
+  /// Energy a particle of radius r can gain from forming cohesive contacts (J), an upper bound.
+  double cohesion_allowance(double r) const;
   void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
   void reduce_forces(double history_dt, bool kick);
@@ -152,6 +171,13 @@ class Simulation {
   std::vector<Vec3> row_force_, row_torque_;      // per particle: the sums over its own row
   std::vector<std::uint8_t> pair_active_;         // per neighbour pair: outputs valid this step
   double cohesive_gap_bound_ = 0.0;               // largest JKR range of any pair (m)
+  // The energy check: all the energy that entered since the start (J), the tools' and walls'
+  // work since the last check (J, counted as |power| dt), and gravity's work since the last
+  // rebuild already counted (J).
+  bool energy_tracking_ = false;
+  double energy_budget_ = 0.0;
+  double energy_input_ = 0.0;
+  double gravity_work_counted_ = 0.0;
 };
 
 }  // namespace clod
