@@ -11,6 +11,8 @@ add_library(clod_engine STATIC
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   solver/simulation.cpp
+  solver/initial_state.cpp
+  solver/simulation_checks.cpp
   solver/mesh_contacts.cpp
   solver/time_step.cpp
   motion/prescribed_motion.cpp
@@ -24,6 +26,7 @@ add_library(clod_io STATIC
   io/yaml_reader.cpp
   io/scene_loader.cpp
   io/scene_builder.cpp
+  io/scene_limits.cpp
   io/particle_csv.cpp
   io/atomic_file.cpp
   io/vtk_writer.cpp

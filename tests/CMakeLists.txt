@@ -43,12 +43,15 @@ clod_test(solver_tests
   solver/determinism_test.cpp
   solver/simulation_test.cpp
   solver/mesh_contact_test.cpp
+  solver/run_checks_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp
   io/run_command_test.cpp
   io/creep_stop_test.cpp
   io/punch_shapes_test.cpp
+  io/initial_state_test.cpp
+  io/limits_command_test.cpp
 )
 add_dependencies(io_tests clod)
 clod_test(app_tests

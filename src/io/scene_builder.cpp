@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,7 +10,9 @@
 #include "io/mesh_builder.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
+#include "io/scene_limits.hpp"
 #include "particles/box_fill.hpp"
+#include "solver/initial_state.hpp"
 #include "solver/time_step.hpp"
 
 namespace clod {
@@ -70,24 +73,45 @@ void add_walls(const SceneSpec& scene, const MaterialIndex& index, std::vector<P
   }
 }
 
-std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const MaterialIndex& index) {
-  std::vector<ParticleSpec> out;
+/// Where a scene particle comes from, to name it in messages: particles[source], the
+/// index-th particle of that entry (a CSV row carries its id in the file).
+struct ParticleOrigin {
+  std::uint32_t source = 0;
+  std::uint32_t index = 0;
+  std::int64_t csv_id = -1;
+};
+
+struct CollectedParticles {
+  std::vector<ParticleSpec> specs;
+  std::vector<ParticleOrigin> origins;
+};
+
+CollectedParticles collect_particles(const SceneSpec& scene, const MaterialIndex& index) {
+  CollectedParticles collected;
+  std::vector<ParticleSpec>& out = collected.specs;
+  auto origin = [&](std::size_t source, std::size_t i, std::int64_t csv_id = -1) {
+    collected.origins.push_back(
+        {static_cast<std::uint32_t>(source), static_cast<std::uint32_t>(i), csv_id});
+  };
   for (std::size_t k = 0; k < scene.particles.size(); ++k) {
     const ParticleSourceSpec& src = scene.particles[k];
     switch (src.kind) {
       case ParticleSourceSpec::Kind::kSingle:
         out.push_back({src.position, src.velocity, src.angular_velocity, src.radius,
                        index.find(src.material, src.where + ".material"), src.tag});
+        origin(k, 0);
         break;
       case ParticleSourceSpec::Kind::kCsv: {
         const int override_material =
             src.material.empty() ? -1 : index.find(src.material, src.where + ".material");
+        std::size_t row_index = 0;
         for (const CsvParticle& row : read_particle_csv_last_time(src.csv_path)) {
           const int material = override_material >= 0
                                    ? override_material
                                    : index.find(row.material, src.csv_path + ": column 'material'");
           out.push_back({row.position, row.velocity, row.angular_velocity, row.radius, material,
                          src.tag >= 0 ? src.tag : row.tag});
+          origin(k, row_index++, row.id);
         }
         break;
       }
@@ -104,6 +128,7 @@ std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const Materi
         request.count = src.count;
         request.size = src.size;
         request.seed = src.seed.value_or(scene.simulation.seed * 1000003ULL + k);
+        request.stop_at_first_failure = true;  // one that fails is an error: do not try the rest
         const BoxFillResult fill = fill_box(request, centres, radii);
         if (fill.failed > 0) {
           throw SceneError(
@@ -114,12 +139,214 @@ std::vector<ParticleSpec> collect_particles(const SceneSpec& scene, const Materi
         const int material = index.find(src.material, src.where + ".material");
         for (std::size_t p = 0; p < fill.centres.size(); ++p) {
           out.push_back({fill.centres[p], src.velocity, {}, fill.radii[p], material, src.tag});
+          origin(k, p);
         }
         break;
       }
     }
   }
-  return out;
+  return collected;
+}
+
+/// "particles[1]", "particles[2] (particle 17 of its box)",
+/// "particles[0] (bed.csv, data row 14, id 5120)".
+std::string describe_origin(const SceneSpec& scene, const ParticleOrigin& o) {
+  const ParticleSourceSpec& src = scene.particles[o.source];
+  const std::string entry = "particles[" + std::to_string(o.source) + "]";
+  switch (src.kind) {
+    case ParticleSourceSpec::Kind::kSingle:
+      return entry;
+    case ParticleSourceSpec::Kind::kCsv:
+      return entry + " (" + std::filesystem::path(src.csv_path).filename().string() +
+             ", data row " + std::to_string(o.index + 1) + ", id " + std::to_string(o.csv_id) + ")";
+    case ParticleSourceSpec::Kind::kBox:
+      return entry + " (particle " + std::to_string(o.index) + " of its box)";
+  }
+  return entry;
+}
+
+/// "walls[0] (box, the face x = min)" for plane w of the scene's walls.
+std::string describe_plane(const SceneSpec& scene, std::size_t plane) {
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const std::size_t planes = scene.walls[k].type == WallSpec::Type::kBox ? 6 : 1;
+    if (plane < first + planes) {
+      const std::string entry = "walls[" + std::to_string(k) + "]";
+      if (planes == 1) return entry;
+      const std::size_t face = plane - first;
+      return entry + ", the box's face " + std::string(1, "xyz"[face / 2]) +
+             (face % 2 == 0 ? " = min" : " = max");
+    }
+    first += planes;
+  }
+  return "wall plane " + std::to_string(plane);
+}
+
+/// Refuses a starting state with deep overlaps, particles behind walls or inside tools, or
+/// coincident particles (see solver/initial_state.hpp), naming the worst ones and the fix.
+void check_initial_state(const SceneSpec& scene, const Simulation& sim,
+                         const std::vector<ParticleOrigin>& origins,
+                         const std::vector<bool>& closed) {
+  const double limit = scene.simulation.initial_overlap;
+  const InitialStateReport report = inspect_initial_state(
+      sim.particles(), sim.domain(), sim.walls(), sim.meshes(), sim.materials(), limit, closed);
+  if (report.ok()) return;
+  const bool relaxed = scene.simulation.relax_overlaps.has_value();
+  if (relaxed && report.only_overlaps()) return;
+  const Particles& p = sim.particles();
+  // Slots are still the order of the scene's particles (no rebuild yet); ids equal slots.
+  auto name = [&](std::size_t slot) {
+    return "particle " + std::to_string(p.id[slot]) + " = " +
+           (slot < origins.size() ? describe_origin(scene, origins[slot]) : std::string("?"));
+  };
+  auto at = [&](std::size_t slot) {
+    const Vec3& x = p.position[slot];
+    return "(" + fixed(x.x) + ", " + fixed(x.y) + ", " + fixed(x.z) + ")";
+  };
+  std::string list;
+  for (const InitialFinding& f : report.findings) {
+    list += "\n  - ";
+    switch (f.kind) {
+      case InitialFinding::Kind::kCoincident:
+        list += name(f.particle) + " and " + name(f.other) + " are at the same point " +
+                at(f.particle) + ": remove the duplicate";
+        break;
+      case InitialFinding::Kind::kBehindWall:
+        list += name(f.particle) + " at " + at(f.particle) + " lies outside " +
+                describe_plane(scene, f.other) + ", its centre " + fixed(f.overlap) +
+                " m behind the plane: move it to the particles' side or move the wall";
+        break;
+      case InitialFinding::Kind::kInsideMesh:
+        list += name(f.particle) + " at " + at(f.particle) + " lies inside the solid mesh '" +
+                sim.meshes()[f.other].name + "': move the tool (translate) or the particle";
+        break;
+      case InitialFinding::Kind::kPair:
+        list += name(f.particle) + " and " + name(f.other) + " overlap by " + fixed(f.overlap) +
+                " m, " + fixed(100.0 * f.fraction) + " % of the smaller radius";
+        break;
+      case InitialFinding::Kind::kWall:
+        list += name(f.particle) + " overlaps " + describe_plane(scene, f.other) + " by " +
+                fixed(f.overlap) + " m, " + fixed(100.0 * f.fraction) + " % of its radius";
+        break;
+      case InitialFinding::Kind::kMesh:
+        list += name(f.particle) + " overlaps mesh '" + sim.meshes()[f.other].name + "' by " +
+                fixed(f.overlap) + " m, " + fixed(100.0 * f.fraction) + " % of its radius";
+        break;
+    }
+  }
+  if (report.count > report.findings.size()) {
+    list += "\n  - ... " + std::to_string(report.count - report.findings.size()) + " more";
+  }
+  std::string fix;
+  if (report.overlaps > 0) {
+    fix =
+        "\nReleased in the first step, an overlap this deep throws the particles apart at high "
+        "speed. Move them apart (a particle listed twice? a radius or a position in the wrong "
+        "unit?), accept deeper overlaps with simulation.initial_overlap (now " +
+        fixed(limit) +
+        ", a fraction of the smaller radius), or push them apart slowly first with "
+        "simulation.relax_overlaps: {time: 0.01, max_speed: 0.1}";
+    if (!report.only_overlaps()) fix += " (which cannot help the particles outside walls or tools)";
+    fix += ".";
+  }
+  throw SceneError(scene.file + ": particles: the starting state is not physical (" +
+                   std::to_string(report.count) + " problem" + (report.count == 1 ? "" : "s") +
+                   "):" + list + fix);
+}
+
+/// Refuses particle counts the machine cannot hold and radii beyond kMaxRadius before anything
+/// is allocated; returns the particles the factories will insert (estimated for a mass).
+double check_requested_sizes(const SceneSpec& scene, const MaterialIndex& index,
+                             const MaterialTable& table, std::size_t planes) {
+  auto too_large = [&](const std::string& where, double r) {
+    throw SceneError(where + ": a radius of " + fixed(r) +
+                     " m is larger than any particle Clod simulates (" + fixed(kMaxRadius) +
+                     " m); radii are in metres (a 1.5 mm grain is 1.5e-3)");
+  };
+  double total = 0.0, largest = 0.0;
+  std::string largest_where;
+  auto count = [&](double n, const std::string& where) {
+    total += n;
+    if (n > largest) {
+      largest = n;
+      largest_where = where;
+    }
+  };
+  for (const ParticleSourceSpec& src : scene.particles) {
+    if (src.kind == ParticleSourceSpec::Kind::kSingle) {
+      if (src.radius > kMaxRadius) too_large(src.where + ".radius", src.radius);
+      count(1.0, src.where);
+    } else if (src.kind == ParticleSourceSpec::Kind::kBox) {
+      if (src.size.max_radius() > kMaxRadius)
+        too_large(src.where + ".radius", src.size.max_radius());
+      count(static_cast<double>(src.count), src.where + ".count");
+    }
+  }
+  double factories = 0.0;
+  for (const FactorySceneSpec& f : scene.factories) {
+    if (f.spec.size.max_radius() > kMaxRadius)
+      too_large(f.where + ".radius", f.spec.size.max_radius());
+    FactorySpec spec = f.spec;
+    spec.density = table.material(index.find(f.material, f.where + ".material")).density;
+    const double n = factory_particle_estimate(spec);
+    factories += n;
+    count(n, f.where + (spec.count > 0 ? ".count" : ".mass"));
+  }
+  if (largest > 0.0) check_particle_memory(total, planes, largest_where);
+  return factories;
+}
+
+void check_collected_radii(const SceneSpec& scene, const CollectedParticles& collected) {
+  for (std::size_t i = 0; i < collected.specs.size(); ++i) {
+    const double r = collected.specs[i].radius;
+    if (!(r <= kMaxRadius)) {
+      throw SceneError(scene.file + ": " + describe_origin(scene, collected.origins[i]) +
+                       ": a radius of " + fixed(r) +
+                       " m is larger than any particle Clod simulates (" + fixed(kMaxRadius) +
+                       " m); radii are in metres (a 1.5 mm grain is 1.5e-3)");
+    }
+  }
+}
+
+/// Refuses a run of more particle-steps than any machine makes in decades: a mistake.
+void check_run_length(const SceneSpec& scene, const BuiltScene& built, double particles) {
+  const double steps = built.end_time / built.time_step;
+  if (!std::isfinite(steps)) return;  // the step count itself is refused by the run
+  const double work = steps * particles;
+  if (work > kMaxParticleSteps) {
+    throw SceneError(scene.file + ": simulation.end_time: " + fixed(steps) + " steps of " +
+                     fixed(particles) + " particles are " + fixed(work) +
+                     " particle-steps, about " + fixed(work / 1e8 / 3.156e7) +
+                     " years even at 10^8 particle-steps/s; shorten end_time, coarsen the "
+                     "particles or lower their count");
+  }
+}
+
+/// A particle that starts faster than the time step can follow is refused before the run:
+/// it would cross more than simulation.max_step_motion of its radius in the first step.
+void check_initial_speeds(const SceneSpec& scene, const CollectedParticles& collected,
+                          const std::vector<FactorySpec>& factories, double dt) {
+  const double limit = scene.simulation.max_step_motion;
+  if (!(limit > 0.0)) return;
+  auto refuse = [&](const std::string& where, double speed, double r) {
+    throw SceneError(where + ": an initial speed of " + fixed(speed) +
+                     " m/s moves a particle of radius " + fixed(r) + " m by " +
+                     fixed(speed * dt / r) + " of its radius in one time step (" + fixed(dt) +
+                     " s); more than simulation.max_step_motion (" + fixed(limit) +
+                     ") cannot be resolved: it passes through particles and thin tool walls "
+                     "(tunnelling). Lower the speed or the time step");
+  };
+  for (std::size_t i = 0; i < collected.specs.size(); ++i) {
+    const ParticleSpec& p = collected.specs[i];
+    const double speed = norm(p.velocity);
+    if (speed * dt > limit * p.radius) {
+      refuse(scene.file + ": " + describe_origin(scene, collected.origins[i]), speed, p.radius);
+    }
+  }
+  for (std::size_t k = 0; k < factories.size(); ++k) {
+    const double speed = norm(factories[k].velocity), r = factories[k].size.min_radius();
+    if (speed * dt > limit * r) refuse(scene.factories[k].where + ".velocity", speed, r);
+  }
 }
 
 }  // namespace
@@ -143,7 +370,13 @@ BuiltScene build_scene(const SceneSpec& scene) {
   built.material_names = index.names();
   std::vector<PlaneWall> walls;
   add_walls(scene, index, walls, built.wall_names);
-  const std::vector<ParticleSpec> particles = collect_particles(scene, index);
+  // Counts and sizes against the machine before the box fills and CSV files allocate.
+  const double factory_particles = check_requested_sizes(scene, index, table, walls.size());
+  const CollectedParticles collected = collect_particles(scene, index);
+  const std::vector<ParticleSpec>& particles = collected.specs;
+  check_particle_memory(static_cast<double>(particles.size()) + factory_particles, walls.size(),
+                        scene.file + ": particles: and factories:");
+  check_collected_radii(scene, collected);
 
   // Every pair of materials that can meet needs interaction parameters.
   std::set<int> particle_materials, wall_materials;
@@ -233,12 +466,20 @@ BuiltScene build_scene(const SceneSpec& scene) {
     built.time_step = sim.rayleigh_fraction * built.rayleigh_time;
   }
   built.end_time = sim.end_time;
+  check_run_length(scene, built, static_cast<double>(particles.size()) + factory_particles);
+  check_initial_speeds(scene, collected, factories, built.time_step);
 
   SimulationSettings settings;
   settings.time_step = built.time_step;
   settings.gravity = sim.gravity;
   settings.skin = sim.skin;
   settings.sort_every = sim.sort_every;
+  settings.max_step_motion = sim.max_step_motion;
+  settings.max_energy_gain = sim.max_energy_gain;
+  if (sim.relax_overlaps) {
+    settings.relax_time = sim.relax_overlaps->time;
+    settings.relax_speed = sim.relax_overlaps->max_speed;
+  }
   built.simulation =
       std::make_unique<Simulation>(std::move(table), scene.domain, std::move(walls), settings);
   for (const ParticleSpec& p : particles) {
@@ -250,7 +491,12 @@ BuiltScene build_scene(const SceneSpec& scene) {
     built.simulation->add_particle(p);
   }
   for (const FactorySpec& f : factories) built.simulation->add_factory(f);
-  for (MeshBody& m : meshes) built.simulation->add_mesh(std::move(m));
+  std::vector<bool> closed;
+  for (MeshBody& m : meshes) {
+    closed.push_back(check_closed_and_oriented(m.local).ok);
+    built.simulation->add_mesh(std::move(m));
+  }
+  check_initial_state(scene, *built.simulation, collected.origins, closed);
   return built;
 }
 

@@ -181,7 +181,8 @@ void check_clog_mesh(const SceneSpec& scene) {
 
 SimulationSpec parse_simulation(const YamlReader& r) {
   r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
-                "seed", "skin", "sort_every", "stop"});
+                "seed", "skin", "sort_every", "stop", "initial_overlap", "relax_overlaps",
+                "max_step_motion", "max_energy_gain"});
   SimulationSpec s;
   if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
   s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
@@ -192,8 +193,7 @@ SimulationSpec parse_simulation(const YamlReader& r) {
   if (seed < 0) r.fail("seed", "must not be negative");
   s.seed = static_cast<std::uint64_t>(seed);
   s.skin = r.non_negative("skin", 0.0);
-  s.sort_every = static_cast<int>(r.integer("sort_every", 20));
-  if (s.sort_every < 1) r.fail("sort_every", "must be at least 1");
+  s.sort_every = static_cast<int>(r.integer("sort_every", 20, 1, 1000000));
   if (r.has("stop")) {
     const YamlReader stop = r.child("stop");
     stop.allow_only({"kinetic_energy", "kinetic_energy_per_particle", "after", "check_interval",
@@ -211,6 +211,26 @@ SimulationSpec parse_simulation(const YamlReader& r) {
     spec.check_interval = stop.non_negative("check_interval", 0.0);
     spec.creep_speed = stop.non_negative("creep_speed", 0.0);
     s.stop = spec;
+  }
+  s.initial_overlap = r.positive("initial_overlap", s.initial_overlap);
+  if (s.initial_overlap > 1.0) {
+    r.fail("initial_overlap",
+           "is a fraction of the smaller radius, at most 1 (deeper overlaps: relax_overlaps)");
+  }
+  if (r.has("relax_overlaps")) {
+    const YamlReader relax = r.child("relax_overlaps");
+    relax.allow_only({"time", "max_speed"});
+    RelaxSpec spec;
+    spec.time = relax.positive("time");
+    spec.max_speed = relax.positive("max_speed", spec.max_speed);
+    s.relax_overlaps = spec;
+  }
+  s.max_step_motion = r.non_negative("max_step_motion", s.max_step_motion);
+  s.max_energy_gain = r.non_negative("max_energy_gain", s.max_energy_gain);
+  if (s.max_energy_gain > 0.0 && s.max_energy_gain < 1.0) {
+    r.fail("max_energy_gain",
+           "must be at least 1 (the kinetic energy may always reach the energy put in), or 0 to "
+           "turn the check off");
   }
   return s;
 }
