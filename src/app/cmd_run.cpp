@@ -113,11 +113,7 @@ int run_scene(const RunOptions& o) {
   const std::string digest = "fnv1a64:" + fnv1a_digest(scene.resolved);
   const std::string physics = physics_digest(scene.resolved);
   // Everything that can refuse the run is checked before the output folder is touched.
-  if (scene.mechanism && !o.restart.empty()) {
-    throw SceneError(scene.mechanism->where +
-                     ": --restart of a run with a mechanism is not supported yet (the MuJoCo "
-                     "state is not in the checkpoint); rerun from the start");
-  }
+  std::optional<MechanismState> restored_mechanism;
   if (o.restart.empty()) {
     sim.initialize();
   } else {
@@ -134,7 +130,15 @@ int run_scene(const RunOptions& o) {
                    checkpoint.physics_digest == physics ? "end_time or output settings"
                                                         : "scene (--allow-scene-change)");
     }
+    check_mechanism_restart(scene.mechanism.has_value(), checkpoint.mechanism.has_value(),
+                            o.restart);
+    restored_mechanism = std::move(checkpoint.mechanism);
     sim.restore_state(std::move(checkpoint.state));
+  }
+  std::optional<MechanismRun> mechanism;
+  if (scene.mechanism) {
+    mechanism.emplace(*scene.mechanism, scene.simulation.gravity, sim,
+                      restored_mechanism ? &*restored_mechanism : nullptr);
   }
   const long long total_steps = planned_steps(scene, built);
   if (sim.step_index() >= total_steps) {
@@ -169,8 +173,7 @@ int run_scene(const RunOptions& o) {
   };
   writer.write_run_json(record);
 
-  std::optional<MechanismRun> mechanism;
-  if (scene.mechanism) mechanism.emplace(*scene.mechanism, scene.simulation.gravity, sim, o.out);
+  if (mechanism) mechanism->open_output(o.out);
   const auto wall_start = std::chrono::steady_clock::now();
   auto timed_start = wall_start;
   auto frame = [&] {
@@ -181,7 +184,8 @@ int run_scene(const RunOptions& o) {
   auto checkpoint = [&](const char* name) {
     ScopedPhase phase(sim.timers().output);
     std::filesystem::create_directories(checkpoints);
-    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest, physics);
+    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest, physics,
+                     mechanism ? std::optional(mechanism->save()) : std::nullopt);
   };
   const double half_dt = 0.5 * built.time_step;
   // The first output time after t (frames and checkpoints fall on multiples of their interval).

@@ -1,6 +1,7 @@
 #include "app/mechanism_run.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,8 +9,23 @@
 
 namespace clod {
 
+void check_mechanism_restart(bool scene_has_mechanism, bool checkpoint_has_mechanism,
+                             const std::string& checkpoint) {
+  if (scene_has_mechanism && !checkpoint_has_mechanism) {
+    throw SceneError(checkpoint +
+                     ": has no mechanism state (its run had no mechanism:), and the scene has "
+                     "one; restart with the scene that wrote it, or run from the start");
+  }
+  if (!scene_has_mechanism && checkpoint_has_mechanism) {
+    throw SceneError(checkpoint +
+                     ": was written by a run with a mechanism, and the scene has none; restart "
+                     "with the scene that wrote it");
+  }
+}
+
 MechanismRun::MechanismRun(const MechanismSpec& spec, const Vec3& gravity, Simulation& simulation,
-                           const std::string& out_dir) {
+                           const MechanismState* restart)
+    : restarted_(restart != nullptr) {
   try {
     std::vector<JointDrive> drives;
     for (const JointDriveSpec& d : spec.drives) drives.push_back({d.joint, d.rate, d.start_time});
@@ -32,13 +48,18 @@ MechanismRun::MechanismRun(const MechanismSpec& spec, const Vec3& gravity, Simul
     }
     for (const std::string& name : mechanism.joint_names())
       joints_.push_back(mechanism.joint(name));
-    coupling_ =
-        std::make_unique<MechanismCoupling>(simulation, std::move(mechanism), bindings, interval);
+    coupling_ = restart ? std::make_unique<MechanismCoupling>(simulation, std::move(mechanism),
+                                                              bindings, interval, *restart)
+                        : std::make_unique<MechanismCoupling>(simulation, std::move(mechanism),
+                                                              bindings, interval);
   } catch (const SceneError&) {
     throw;
   } catch (const std::exception& e) {
     throw SceneError(spec.where + ": " + e.what());
   }
+}
+
+void MechanismRun::open_output(const std::string& out_dir) {
   csv_.open(std::filesystem::path(out_dir) / "mechanism.csv");
   const MujocoMechanism& m = coupling_->mechanism();
   csv_ << "time";
@@ -48,12 +69,26 @@ MechanismRun::MechanismRun(const MechanismSpec& spec, const Vec3& gravity, Simul
     for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) csv_ << "," << n << "." << c;
   }
   csv_ << "\n";
-  write_row();
+  // The row at the checkpoint's time is the interrupted run's last; a restart continues after.
+  if (!restarted_) write_row();
 }
 
 void MechanismRun::after_step() {
-  if (coupling_->after_step()) write_row();
+  if (coupling_->after_step() && csv_.is_open()) write_row();
 }
+
+namespace {
+
+// Shortest text that reads back as the same double: the joint state in mechanism.csv is then
+// exact, and a restarted run can be compared with the uninterrupted one as text.
+void write_exact(std::ostream& out, double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out << ',';
+  out.write(buffer, result.ptr - buffer);
+}
+
+}  // namespace
 
 void MechanismRun::write_row() {
   const MujocoMechanism& m = coupling_->mechanism();
@@ -62,8 +97,8 @@ void MechanismRun::write_row() {
   csv_ << buffer;
   for (int j : joints_) {
     const JointState s = m.joint_state(j);
-    std::snprintf(buffer, sizeof buffer, ",%.9g,%.9g", s.position, s.velocity);
-    csv_ << buffer;
+    write_exact(csv_, s.position);
+    write_exact(csv_, s.velocity);
   }
   for (int b : bodies_) {
     const Wrench w = coupling_->last_wrench(b);

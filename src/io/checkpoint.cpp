@@ -78,10 +78,125 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+// Field by field, never a struct at once: padding bytes would make two identical states
+// different files.
+void write_vec3(Writer& w, const Vec3& v) {
+  w.value(v.x);
+  w.value(v.y);
+  w.value(v.z);
+}
+
+Vec3 read_vec3(Reader& r) {
+  const double x = r.value<double>(), y = r.value<double>(), z = r.value<double>();
+  return {x, y, z};
+}
+
+// MeshContactSlot has 4 padding bytes after its mesh index, which hold whatever the memory
+// held: written as a block, two identical states would give different files.
+void write_slots(Writer& w, const std::vector<MeshContactSlot>& slots) {
+  static_assert(sizeof(ContactHistory) == 8 * sizeof(double), "ContactHistory has no padding");
+  w.value(static_cast<std::uint64_t>(slots.size()));
+  for (const MeshContactSlot& slot : slots) {
+    w.value(slot.mesh);
+    write_vec3(w, slot.normal);
+    w.value(slot.history);
+  }
+}
+
+std::vector<MeshContactSlot> read_slots(Reader& r) {
+  const auto n = r.value<std::uint64_t>();
+  std::vector<MeshContactSlot> slots;
+  for (std::uint64_t k = 0; k < n; ++k) {  // one by one: a damaged count meets the file's end
+    MeshContactSlot slot;
+    slot.mesh = r.value<std::int32_t>();
+    slot.normal = read_vec3(r);
+    slot.history = r.value<ContactHistory>();
+    slots.push_back(slot);
+  }
+  return slots;
+}
+
+void write_mechanism(Writer& w, const MechanismState& m) {
+  const MujocoState& j = m.mujoco;
+  w.text(j.model_digest);
+  w.value(j.time);
+  for (const std::vector<double>* v :
+       {&j.qpos, &j.qvel, &j.act, &j.qacc_warmstart, &j.ctrl, &j.qfrc_applied, &j.xfrc_applied,
+        &j.mocap_pos, &j.mocap_quat, &j.userdata, &j.qacc}) {
+    w.vector(*v);
+  }
+  w.value(m.next_exchange);
+  w.value(m.steps_in_interval);
+  w.value(static_cast<std::uint64_t>(m.bodies.size()));
+  for (const CoupledBodyState& b : m.bodies) {
+    w.value(b.body);
+    for (const Vec3* v : {&b.force_sum, &b.torque_sum, &b.external_force, &b.external_torque,
+                          &b.last_force, &b.last_torque}) {
+      write_vec3(w, *v);
+    }
+  }
+  w.value(static_cast<std::uint64_t>(m.meshes.size()));
+  for (const DrivenMeshState& s : m.meshes) {
+    w.value(s.mesh);
+    w.value(s.sample_time);
+    write_vec3(w, s.pose.position);
+    for (double q :
+         {s.pose.orientation.w, s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z}) {
+      w.value(q);
+    }
+    write_vec3(w, s.velocity.linear);
+    write_vec3(w, s.velocity.angular);
+    write_vec3(w, s.velocity.point);
+  }
+}
+
+MechanismState read_mechanism(Reader& r) {
+  MechanismState m;
+  MujocoState& j = m.mujoco;
+  j.model_digest = r.text();
+  j.time = r.value<double>();
+  for (std::vector<double>* v :
+       {&j.qpos, &j.qvel, &j.act, &j.qacc_warmstart, &j.ctrl, &j.qfrc_applied, &j.xfrc_applied,
+        &j.mocap_pos, &j.mocap_quat, &j.userdata, &j.qacc}) {
+    *v = r.vector<double>();
+  }
+  m.next_exchange = r.value<double>();
+  m.steps_in_interval = r.value<std::int64_t>();
+  // Entries are read one by one (each read checks what is left), so a damaged count runs
+  // into the end of the file instead of asking for an absurd allocation.
+  const auto bodies = r.value<std::uint64_t>();
+  for (std::uint64_t k = 0; k < bodies; ++k) {
+    CoupledBodyState b;
+    b.body = r.value<std::int32_t>();
+    for (Vec3* v : {&b.force_sum, &b.torque_sum, &b.external_force, &b.external_torque,
+                    &b.last_force, &b.last_torque}) {
+      *v = read_vec3(r);
+    }
+    m.bodies.push_back(b);
+  }
+  const auto meshes = r.value<std::uint64_t>();
+  for (std::uint64_t k = 0; k < meshes; ++k) {
+    DrivenMeshState s;
+    s.mesh = r.value<std::uint64_t>();
+    s.sample_time = r.value<double>();
+    s.pose.position = read_vec3(r);
+    s.pose.orientation.w = r.value<double>();
+    s.pose.orientation.x = r.value<double>();
+    s.pose.orientation.y = r.value<double>();
+    s.pose.orientation.z = r.value<double>();
+    s.velocity.linear = read_vec3(r);
+    s.velocity.angular = read_vec3(r);
+    s.velocity.point = read_vec3(r);
+    m.meshes.push_back(s);
+  }
+  return m;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationState& s, const std::string& digest,
-                      const std::string& physics_digest) {
+                      const std::string& physics_digest,
+                      const std::optional<MechanismState>& mechanism) {
   Writer w;
   for (char c : kMagic) w.value(c);
   w.value(kCheckpointFormat);
@@ -121,8 +236,10 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const s
   w.vector(s.mesh_contacts.candidate_mesh);
   w.vector(s.mesh_contacts.candidate_triangle);
   w.vector(s.mesh_contacts.slot_base);
-  w.vector(s.mesh_contacts.slots);
+  write_slots(w, s.mesh_contacts.slots);
   w.vector(s.mesh_contacts.world_at_build);
+  w.value(static_cast<std::uint8_t>(mechanism ? 1 : 0));
+  if (mechanism) write_mechanism(w, *mechanism);
   // The payload's FNV-1a 64 digest as its last 16 hex digits: a damaged file is refused on
   // reading instead of restarting into a different run.
   write_file_atomically(path, w.bytes() + fnv1a_digest(w.bytes()));
@@ -206,8 +323,11 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   s.mesh_contacts.candidate_mesh = r.vector<std::uint32_t>();
   s.mesh_contacts.candidate_triangle = r.vector<std::uint32_t>();
   s.mesh_contacts.slot_base = r.vector<std::int32_t>();
-  s.mesh_contacts.slots = r.vector<MeshContactSlot>();
+  s.mesh_contacts.slots = read_slots(r);
   s.mesh_contacts.world_at_build = r.vector<Vec3>();
+  const auto has_mechanism = r.value<std::uint8_t>();
+  if (has_mechanism > 1) throw std::runtime_error(path + ": checkpoint is damaged (mechanism)");
+  if (has_mechanism == 1) out.mechanism = read_mechanism(r);
   if (!r.done()) throw std::runtime_error(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
   for (std::size_t size : {p.velocity.size(), p.radius.size(), p.id.size(),

@@ -31,6 +31,17 @@ class MechanismCoupling {
   /// the mechanism start at the same time), and starts the first interval. interval > 0.
   MechanismCoupling(Simulation& simulation, MujocoMechanism mechanism,
                     std::vector<MeshBinding> bindings, double interval);
+  /// A restart: `mechanism` is built as for a fresh run (its pose at t = 0 gives the meshes'
+  /// frame), `simulation` is restored from the checkpoint, and the coupling continues from
+  /// `state` (save() of the run that wrote it) as if it had never stopped. Throws
+  /// std::runtime_error if the state was saved from another mechanism or other bindings.
+  MechanismCoupling(Simulation& simulation, MujocoMechanism mechanism,
+                    std::vector<MeshBinding> bindings, double interval,
+                    const MechanismState& state);
+
+  /// Everything that the next steps depend on: MuJoCo's state, the wrench sums and step count
+  /// of the present interval, the next exchange time and the samples the meshes move on with.
+  MechanismState save() const;
 
   /// Call after every Simulation::step(): accumulates the wrench and, at the end of an
   /// interval, advances the mechanism and moves the meshes. Returns true when it exchanged.
@@ -56,7 +67,10 @@ class MechanismCoupling {
     Vec3 external_force, external_torque;
     Wrench last;
   };
+  void bind(const std::vector<MeshBinding>& bindings);
+  BoundBody& bound(int body);
   void hand_poses_to_meshes();
+  void restore(const MechanismState& state);
 
   Simulation& simulation_;
   MujocoMechanism mechanism_;

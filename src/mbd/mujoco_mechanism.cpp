@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <stdexcept>
 
 namespace clod {
@@ -23,6 +25,33 @@ std::string join(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
   return s.empty() ? "(none)" : s;
+}
+
+// FNV-1a 64 of the compiled model (MuJoCo's MJB bytes), as 16 hex digits: a checkpoint from
+// another model, or from the same scene after its MJCF file was edited, is refused.
+std::string model_digest(const mjModel* m) {
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(mj_sizeModel(m)));
+  mj_saveModel(m, nullptr, bytes.data(), static_cast<int>(bytes.size()));
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::vector<double> copy_of(const mjtNum* v, int n) {
+  return {v, v + n};
+}
+
+// Copies a saved array back into mjData, refusing one whose size does not fit the model.
+void copy_back(const std::vector<double>& from, mjtNum* to, int n, const char* what,
+               const std::string& file) {
+  if (from.size() != static_cast<std::size_t>(n)) {
+    throw std::runtime_error(file + ": the checkpoint's mechanism state has " +
+                             std::to_string(from.size()) + " " + what + " values, this model " +
+                             std::to_string(n) + "; restart with the mechanism that wrote it");
+  }
+  std::copy(from.begin(), from.end(), to);
 }
 
 std::vector<std::string> names_of(const mjModel* m, int type, int count) {
@@ -67,6 +96,7 @@ MujocoMechanism::MujocoMechanism(const std::string& mjcf_path, const Vec3& gravi
   }
   apply_drives(0.0);
   mj_forward(m, engine_->data);
+  model_digest_ = model_digest(m);
 }
 
 MujocoMechanism::~MujocoMechanism() = default;
@@ -184,28 +214,51 @@ void MujocoMechanism::advance(double span) {
   mj_forward(m, d);
 }
 
-std::vector<double> MujocoMechanism::save() const {
+MujocoState MujocoMechanism::save() const {
   const mjModel* m = engine_->model;
   const mjData* d = engine_->data;
-  std::vector<double> s;
-  s.push_back(d->time);
-  s.insert(s.end(), d->qpos, d->qpos + m->nq);
-  s.insert(s.end(), d->qvel, d->qvel + m->nv);
-  s.insert(s.end(), d->act, d->act + m->na);
+  MujocoState s;
+  s.model_digest = model_digest_;
+  s.time = d->time;
+  s.qpos = copy_of(d->qpos, m->nq);
+  s.qvel = copy_of(d->qvel, m->nv);
+  s.act = copy_of(d->act, m->na);
+  s.qacc_warmstart = copy_of(d->qacc_warmstart, m->nv);
+  s.ctrl = copy_of(d->ctrl, m->nu);
+  s.qfrc_applied = copy_of(d->qfrc_applied, m->nv);
+  s.xfrc_applied = copy_of(d->xfrc_applied, 6 * m->nbody);
+  s.mocap_pos = copy_of(d->mocap_pos, 3 * m->nmocap);
+  s.mocap_quat = copy_of(d->mocap_quat, 4 * m->nmocap);
+  s.userdata = copy_of(d->userdata, m->nuserdata);
+  s.qacc = copy_of(d->qacc, m->nv);
   return s;
 }
 
-void MujocoMechanism::restore(const std::vector<double>& s) {
+void MujocoMechanism::restore(const MujocoState& s) {
   const mjModel* m = engine_->model;
   mjData* d = engine_->data;
-  if (s.size() != static_cast<std::size_t>(1 + m->nq + m->nv + m->na)) {
-    throw std::runtime_error(file_ + ": the saved mechanism state does not fit this model");
+  if (s.model_digest != model_digest_) {
+    throw std::runtime_error(file_ + ": the checkpoint was written with another mechanism model (" +
+                             s.model_digest + ", this one " + model_digest_ +
+                             "); restart with the MJCF files that wrote it");
   }
-  d->time = s[0];
-  std::copy(s.begin() + 1, s.begin() + 1 + m->nq, d->qpos);
-  std::copy(s.begin() + 1 + m->nq, s.begin() + 1 + m->nq + m->nv, d->qvel);
-  std::copy(s.begin() + 1 + m->nq + m->nv, s.end(), d->act);
+  d->time = s.time;
+  copy_back(s.qpos, d->qpos, m->nq, "qpos", file_);
+  copy_back(s.qvel, d->qvel, m->nv, "qvel", file_);
+  copy_back(s.act, d->act, m->na, "act", file_);
+  copy_back(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart", file_);
+  copy_back(s.ctrl, d->ctrl, m->nu, "ctrl", file_);
+  copy_back(s.qfrc_applied, d->qfrc_applied, m->nv, "qfrc_applied", file_);
+  copy_back(s.xfrc_applied, d->xfrc_applied, 6 * m->nbody, "xfrc_applied", file_);
+  copy_back(s.mocap_pos, d->mocap_pos, 3 * m->nmocap, "mocap_pos", file_);
+  copy_back(s.mocap_quat, d->mocap_quat, 4 * m->nmocap, "mocap_quat", file_);
+  copy_back(s.userdata, d->userdata, m->nuserdata, "userdata", file_);
+  // The derived quantities (body poses and velocities, mass matrix) as advance() left them.
+  // mj_forward may leave its own answer in the warm start and the acceleration, solved from
+  // the restored warm start rather than the one before it: put back the saved bits.
   mj_forward(m, d);
+  copy_back(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart", file_);
+  copy_back(s.qacc, d->qacc, m->nv, "qacc", file_);
 }
 
 }  // namespace clod

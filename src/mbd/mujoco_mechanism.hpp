@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "math/vec3.hpp"
+#include "mbd/mechanism_state.hpp"
 #include "motion/prescribed_motion.hpp"
 
 namespace clod {
@@ -67,9 +68,11 @@ class MujocoMechanism {
   /// follow their prescription at every sub-step. Throws if MuJoCo reports an unstable state.
   void advance(double span);
 
-  /// Positions, velocities and time, for checkpoints; restore() takes the same vector.
-  std::vector<double> save() const;
-  void restore(const std::vector<double>& state);
+  /// Everything mj_step reads from mjData (see MujocoState), for checkpoints. restore() takes
+  /// it into a mechanism built from the same files as for a fresh run, and throws
+  /// std::runtime_error naming the file if it was saved from another model.
+  MujocoState save() const;
+  void restore(const MujocoState& state);
 
  private:
   void apply_drives(double t);
@@ -77,6 +80,7 @@ class MujocoMechanism {
   struct Engine;
   std::unique_ptr<Engine> engine_;
   std::string file_;
+  std::string model_digest_;  // of the compiled model as run (gravity and armatures set)
   struct Drive {
     JointDrive spec;
     int qpos = 0, dof = 0;

@@ -67,6 +67,13 @@ class Simulation {
   void drive_mesh(std::size_t m, const Pose& pose, const BodyVelocity& velocity) {
     meshes_.at(m).set_sample(time_, pose, velocity);
   }
+  /// Gives mesh m back the sample a mechanism handed it at `sample_time` (a restart from a
+  /// checkpoint) and places it where that sample has it now.
+  void restore_mesh_sample(std::size_t m, double sample_time, const Pose& pose,
+                           const BodyVelocity& velocity) {
+    meshes_.at(m).set_sample(sample_time, pose, velocity);
+    meshes_.at(m).place(time_);
+  }
   /// Force and torque the particles exert on mesh m this step.
   Wrench mesh_wrench(std::size_t m) const;
   std::size_t active_mesh_contacts() const { return mesh_contacts_.active_contacts(); }
