@@ -4,6 +4,8 @@
 // whose mechanism differs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,16 +20,25 @@ namespace fs = std::filesystem;
 namespace clod {
 namespace {
 
-// A cart on a driven slide carries a sprung flap on a hinge, and a second hinge tied to the
-// first by an equality constraint, so that MuJoCo's constraint solver (and its warm start) is
-// at work at every step. Particles fall on the flap off its axis and turn it.
+// A cart on a driven slide carries a flap on a hinge, sprung against its limit as the seeder's
+// jaw is, and a second hinge tied to the first by an equality constraint, so that MuJoCo's
+// constraint solver is at work. A box resting on a floor, with four frictional contacts, keeps
+// that solver iterating to its tolerance, not to an exact answer, so that its warm start shows
+// in the bits. Particles fall on the flap off its axis, lift it off the limit and turn it.
 const char* kMjcf = R"(<mujoco>
   <option timestep="2e-5"/>
-  <worldbody><body name="cart">
+  <worldbody>
+  <geom name="floor" type="plane" size="0.2 0.2 0.01" pos="0 0 -0.1" friction="0.6"/>
+  <body name="puck" pos="0.1 0 -0.0985">
+    <freejoint/>
+    <geom type="box" size="0.003 0.003 0.0015" mass="0.001" friction="0.6"/>
+  </body>
+  <body name="cart">
     <joint name="travel" type="slide" axis="1 0 0"/>
     <geom type="box" size="0.002 0.002 0.002" pos="0 0 0.02" mass="0.05"/>
     <body name="flap">
-      <joint name="hinge" type="hinge" axis="0 1 0" damping="0.0005" stiffness="0.02"/>
+      <joint name="hinge" type="hinge" axis="0 1 0" damping="0.0005" stiffness="0.02"
+             springref="-0.05" limited="true" range="-0.005 0.5"/>
       <geom type="box" size="0.01 0.01 0.001" pos="0 0 -0.001" mass="0.01"/>
     </body>
     <body name="twin" pos="0 0 0.03">
@@ -90,6 +101,16 @@ std::vector<std::string> last_frame(const fs::path& csv) {
   return rows;
 }
 
+/// "" if the two lists of rows are the same, else the first row where they differ (a failure
+/// then shows one row, not two files).
+std::string first_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+    const std::string x = k < a.size() ? a[k] : "(none)", y = k < b.size() ? b[k] : "(none)";
+    if (x != y) return "row " + std::to_string(k) + ":\n  " + x + "\n  " + y;
+  }
+  return "";
+}
+
 class MechanismRestart : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -120,7 +141,7 @@ class MechanismRestart : public testing::Test {
     const fs::path whole = dir_ / "whole";
     const auto particles = last_frame(whole / "particles.csv");
     ASSERT_EQ(particles.size(), 40u);
-    EXPECT_EQ(particles, last_frame(second / "particles.csv"));
+    EXPECT_EQ(first_difference(particles, last_frame(second / "particles.csv")), "");
     // mechanism.csv: the restarted run's rows continue the interrupted run's, and together
     // they are the uninterrupted run's, joint positions and rates to the last bit.
     std::vector<std::string> joined = lines(first / "mechanism.csv");
@@ -130,7 +151,7 @@ class MechanismRestart : public testing::Test {
     joined.insert(joined.end(), after.begin() + 1, after.end());
     const std::vector<std::string> expected = lines(whole / "mechanism.csv");
     ASSERT_GT(expected.size(), 100u);
-    EXPECT_EQ(joined, expected);
+    EXPECT_EQ(first_difference(joined, expected), "");
     // The whole state, MuJoCo's included: the two final checkpoints are the same bytes.
     EXPECT_TRUE(read(whole / "checkpoint" / "final.ckpt") ==
                 read(second / "checkpoint" / "final.ckpt"));
