@@ -122,7 +122,7 @@ void write_mechanism(Writer& w, const MechanismState& m) {
   w.value(j.time);
   for (const std::vector<double>* v :
        {&j.qpos, &j.qvel, &j.act, &j.qacc_warmstart, &j.ctrl, &j.qfrc_applied, &j.xfrc_applied,
-        &j.mocap_pos, &j.mocap_quat, &j.userdata, &j.qacc}) {
+        &j.mocap_pos, &j.mocap_quat, &j.userdata}) {
     w.vector(*v);
   }
   w.value(m.next_exchange);
@@ -157,7 +157,7 @@ MechanismState read_mechanism(Reader& r) {
   j.time = r.value<double>();
   for (std::vector<double>* v :
        {&j.qpos, &j.qvel, &j.act, &j.qacc_warmstart, &j.ctrl, &j.qfrc_applied, &j.xfrc_applied,
-        &j.mocap_pos, &j.mocap_quat, &j.userdata, &j.qacc}) {
+        &j.mocap_pos, &j.mocap_quat, &j.userdata}) {
     *v = r.vector<double>();
   }
   m.next_exchange = r.value<double>();

@@ -14,16 +14,14 @@ namespace clod {
 /// The inputs of mj_step in MuJoCo 2.2 (Debian's libmujoco 2.2.2, which has no mj_getState):
 /// everything in mjData that mj_step reads rather than recomputes. All the rest of mjData
 /// (kinematics, inertia, contacts, constraint forces, sensors) is recomputed by mj_forward from
-/// these. The solver's warm start is among them: it changes the constraint solver's answer.
+/// these (qacc too: mj_step solves for it before anything reads it). The solver's warm start is
+/// among them: the constraint solver stops at a tolerance, so where it starts changes the bits
+/// of its answer.
 struct MujocoState {
   std::string model_digest;  ///< FNV-1a of the compiled model (MJB): a different model is refused
   double time = 0.0;
   std::vector<double> qpos, qvel, act, qacc_warmstart;
   std::vector<double> ctrl, qfrc_applied, xfrc_applied, mocap_pos, mocap_quat, userdata;
-  /// mj_forward's acceleration after the last advance: derived, but MuJoCo's constraint solver
-  /// stops at a tolerance, so a second mj_forward from another warm start need not give the
-  /// same bits; restored as it was.
-  std::vector<double> qacc;
 };
 
 /// What the coupling accumulates for one body over the present interval.

@@ -230,7 +230,6 @@ MujocoState MujocoMechanism::save() const {
   s.mocap_pos = copy_of(d->mocap_pos, 3 * m->nmocap);
   s.mocap_quat = copy_of(d->mocap_quat, 4 * m->nmocap);
   s.userdata = copy_of(d->userdata, m->nuserdata);
-  s.qacc = copy_of(d->qacc, m->nv);
   return s;
 }
 
@@ -254,11 +253,10 @@ void MujocoMechanism::restore(const MujocoState& s) {
   copy_back(s.mocap_quat, d->mocap_quat, 4 * m->nmocap, "mocap_quat", file_);
   copy_back(s.userdata, d->userdata, m->nuserdata, "userdata", file_);
   // The derived quantities (body poses and velocities, mass matrix) as advance() left them.
-  // mj_forward may leave its own answer in the warm start and the acceleration, solved from
-  // the restored warm start rather than the one before it: put back the saved bits.
+  // mj_forward also leaves its own solution in the warm start (mj_fwdConstraint does), solved
+  // from the saved warm start rather than from the one before it: put back the saved bits.
   mj_forward(m, d);
   copy_back(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart", file_);
-  copy_back(s.qacc, d->qacc, m->nv, "qacc", file_);
 }
 
 }  // namespace clod
