@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
 #include "geometry/closest_point.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/simulation.hpp"
@@ -114,7 +115,7 @@ void Simulation::check_energy() {
   for (std::size_t i = 1; i < n; ++i) {
     if (norm2(p.velocity[i]) > norm2(p.velocity[fastest])) fastest = i;
   }
-  throw std::runtime_error(
+  throw ResultError(
       "the kinetic energy jumped to " + num(kinetic) + " J at step " + std::to_string(step_) +
       " (t = " + num(time_) + " s), more than " + num(settings_.max_energy_gain) +
       " times all the energy that entered the run (" + num(energy_budget_) +
@@ -159,7 +160,7 @@ void Simulation::report_fast_particle() const {
         "it gathered speed over several steps: the time step may be too large for these "
         "materials (an unstable integration), or a tool or wall drives it this fast";
   }
-  throw std::runtime_error(
+  throw ResultError(
       "particle " + std::to_string(p.id[worst]) + " at " + vec(p.position[worst]) + " m moves " +
       num(worst_ratio) + " of its radius (" + num(p.radius[worst]) + " m) in one step at step " +
       std::to_string(step_) + " (t = " + num(time_) + " s): speed " + num(speed) +
@@ -185,9 +186,9 @@ void Simulation::report_non_finite() const {
   std::string what = "particle state became NaN or infinite at step " + std::to_string(step_) +
                      " (t = " + num(time_) + " s)";
   if (bad == n) {
-    throw std::runtime_error(what +
-                             ": the time step is probably too large for these materials; use "
-                             "simulation.time_step: auto or a smaller value");
+    throw ResultError(what +
+                      ": the time step is probably too large for these materials; use "
+                      "simulation.time_step: auto or a smaller value");
   }
   const Vec3 x = p.position[bad];
   const double r = p.radius[bad];
@@ -250,12 +251,12 @@ void Simulation::report_non_finite() const {
             "materials; use simulation.time_step: auto or a smaller value";
   }
   if (cause.empty()) {
-    throw std::runtime_error(what +
-                             ". No coincident particles, deep overlap or infinite mass: the "
-                             "time step is probably too large for these materials; use "
-                             "simulation.time_step: auto or a smaller value");
+    throw ResultError(what +
+                      ". No coincident particles, deep overlap or infinite mass: the "
+                      "time step is probably too large for these materials; use "
+                      "simulation.time_step: auto or a smaller value");
   }
-  throw std::runtime_error(what + ". Cause: " + cause);
+  throw ResultError(what + ". Cause: " + cause);
 }
 
 }  // namespace clod

@@ -140,22 +140,28 @@ TEST_F(ExitCodes, RefusingToOverwriteIs3) {
 }
 
 TEST_F(ExitCodes, AFailedRunIs1) {
-  // A particle at 1e200 m/s: the state is infinite after the first step (today exit 3).
-  const std::string scene = write("nan.yaml", R"(simulation: {time_step: 1.0e-7, end_time: 1.0e-5}
+  // Two glass spheres pressed 10 % into each other with a time step 100 times the stable one
+  // (allowed on request): the first step flings them apart faster than a step can resolve, and
+  // the run stops (a start at 1e200 m/s is now refused before the run, as bad input).
+  const std::string scene = write(
+      "nan.yaml", R"(simulation: {time_step: 1.0e-4, allow_large_time_step: true, end_time: 1.0e-2}
 materials: {glass: {density: 2500, shear_modulus: 2.6e10, poisson: 0.25}}
 interactions: [{materials: [glass, glass], restitution: 0.5}]
-particles: [{material: glass, radius: 0.005, position: [0, 0, 0], velocity: [1.0e200, 0, 0]}]
+particles:
+  - {material: glass, radius: 0.005, position: [0, 0, 0]}
+  - {material: glass, radius: 0.005, position: [0.0095, 0, 0]}
 )");
   const Result r = clod("run " + scene + " --out " + path("nan") + " -q");
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_TRUE(contains(r.err, "clod run: failed: particle state became NaN")) << r.err;
+  EXPECT_TRUE(contains(r.err, "clod run: failed: particle 0")) << r.err;
   EXPECT_EQ(nlohmann::json::parse(read(dir_ / "nan" / "run.json"))["status"], "failed");
 }
 
 TEST_F(ExitCodes, OutOfMemoryIs4WithoutStdBadAlloc) {
-  // 10^7 funnel cells need about 500 MB; the address space is limited to 400 MB.
-  const Result r = clod("shape funnel --segments 1000 --rings 10000 --out " + path("f.stl"),
-                        "ulimit -v 400000; ");
+  // 5 x 10^6 funnel cells (10^7 triangles, the most a shape may have) need about 250 MB; the
+  // address space is limited to 200 MB.
+  const Result r = clod("shape funnel --segments 1000 --rings 5000 --out " + path("f.stl"),
+                        "ulimit -v 200000; ");
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_TRUE(contains(r.err, "clod shape: error: out of memory")) << r.err;
   EXPECT_FALSE(contains(r.err, "bad_alloc")) << r.err;
