@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/scene_error.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace clod {
 
@@ -20,10 +21,8 @@ double coordinate(const YAML::Node& v, int k) {
   return v[static_cast<std::size_t>(k)].as<double>();
 }
 
-}  // namespace
-
-std::string resized_bed_scene(const std::string& bed_scene, const HoleformBin& bin,
-                              const std::string& experiment_file) {
+std::string resize(const std::string& bed_scene, const HoleformBin& bin,
+                   const std::string& experiment_file) {
   YAML::Node root = YAML::LoadFile(bed_scene);
   for (const char* key : {"domain", "meshes", "particles"}) {
     if (root[key]) {
@@ -78,6 +77,19 @@ std::string resized_bed_scene(const std::string& bed_scene, const HoleformBin& b
          " by clod holeform (x" + std::to_string(factor[0]) + " along x, x" +
          std::to_string(factor[1]) + " along y, x" + std::to_string(factor[2]) +
          " in depth; factory amounts x" + std::to_string(volume) + ").\n" + e.c_str() + "\n";
+}
+
+}  // namespace
+
+std::string resized_bed_scene(const std::string& bed_scene, const HoleformBin& bin,
+                              const std::string& experiment_file) {
+  // The bed scene is read here as a plain YAML tree, before Clod's scene reader checks it:
+  // yaml-cpp's own errors (a syntax error, "bad conversion") are told with the file and line.
+  try {
+    return resize(bed_scene, bin, experiment_file);
+  } catch (const YAML::Exception& e) {
+    throw_yaml_error(e, bed_scene);
+  }
 }
 
 }  // namespace clod

@@ -11,6 +11,11 @@ namespace clod {
 
 void throw_yaml_error(const YAML::Exception& e, const std::string& file) {
   std::string what = "this entry has the wrong form";
+  if (dynamic_cast<const YAML::ParserException*>(&e)) {
+    // The parser's own texts ("end of map flow not found") do describe the mistake.
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "YAML syntax error: " + e.msg);
+  }
   if (e.msg.find("conversion") != std::string::npos) {
     what = "a list or mapping where a single value belongs (or the reverse)";
   } else if (e.msg.find("operator[]") != std::string::npos) {

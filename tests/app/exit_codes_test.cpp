@@ -117,6 +117,23 @@ TEST_F(ExitCodes, BadInputIs2ForEverySubcommand) {
   EXPECT_FALSE(fs::exists(path("o")));
 }
 
+TEST_F(ExitCodes, ABedSceneReadAsPlainYamlHasItsLine) {
+  // clod holeform's bin: reads the bed scene as a YAML tree before the scene reader does:
+  // yaml-cpp's "bad conversion" and its syntax errors were internal errors (exit 4).
+  write("bed.yaml", "simulation: {end_time: 1}\nwalls: [{type: [box], min: [0, 0, 0]}]\n");
+  write("broken.yaml", "simulation: {end_time: 1\n");
+  Result r = clod("holeform " + write("a.yaml", "bed: bed.yaml\nbin: {length: 0.2}\n") + " --out " +
+                  path("a"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "bed.yaml:2: a list or mapping where a single value belongs"))
+      << r.err;
+  EXPECT_FALSE(contains(r.err, "conversion")) << r.err;
+  r = clod("holeform " + write("b.yaml", "bed: broken.yaml\nbin: {length: 0.2}\n") + " --out " +
+           path("b"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "broken.yaml:2: YAML syntax error")) << r.err;
+}
+
 TEST_F(ExitCodes, RefusingToOverwriteIs3) {
   const std::string scene = kScenes + "head_on_glass.yaml";
   ASSERT_EQ(clod("run " + scene + " --out " + path("run") + " -q").code, 0);
