@@ -12,11 +12,6 @@ namespace clod {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Upper bounds of the counts, so that a typo (--segments 2000000000) is refused with its name
-// instead of exhausting the memory: 10^7 cells make a mesh of about a gigabyte.
-constexpr int kMaxSegments = 65536;
-constexpr int kMaxCount = 100000;
-constexpr double kMaxCells = 1e7;
 
 [[noreturn]] void bad(const char* parameter, double value, const char* requirement) {
   char buffer[256];
@@ -33,16 +28,6 @@ void require_segments(const char* parameter, int segments) {
     bad(parameter, segments,
         "must be a multiple of 4 and at least 8 (so that the polygon touches the full radius on "
         "both axes)");
-  if (segments > kMaxSegments) bad(parameter, segments, "must not exceed 65536");
-}
-
-void require_count(const char* parameter, int value, int least) {
-  if (value < least) bad(parameter, value, least == 1 ? "must be >= 1" : "must be >= 2");
-  if (value > kMaxCount) bad(parameter, value, "must not exceed 100000");
-}
-
-void require_cells(const char* parameters, double cells) {
-  if (cells > kMaxCells) bad(parameters, cells, "the mesh would exceed 10^7 cells; use fewer");
 }
 
 // Checked before anything is allocated: a mistyped count (segments: 2000000000) is an error,
@@ -194,10 +179,8 @@ TriangleMesh make_plate(const PlateParams& p) {
   require_positive("plate.length", p.length);
   require_positive("plate.width", p.width);
   require_positive("plate.thickness", p.thickness);
-  require_count("plate.divisions_length", p.divisions_length, 1);
-  require_count("plate.divisions_width", p.divisions_width, 1);
-  require_cells("plate.divisions_length x divisions_width",
-                static_cast<double>(p.divisions_length) * p.divisions_width);
+  if (p.divisions_length < 1) bad("plate.divisions_length", p.divisions_length, "must be >= 1");
+  if (p.divisions_width < 1) bad("plate.divisions_width", p.divisions_width, "must be >= 1");
   {
     const double cells_x = p.divisions_length, cells_y = p.divisions_width;
     require_triangles("plate", 4.0 * (cells_x * cells_y + cells_x + cells_y));
@@ -296,8 +279,7 @@ TriangleMesh make_funnel(const FunnelParams& p) {
   require_positive("funnel.bottom_diameter", p.bottom_diameter);
   require_positive("funnel.height", p.height);
   require_segments("funnel.segments", p.segments);
-  require_count("funnel.rings", p.rings, 1);
-  require_cells("funnel.rings x segments", static_cast<double>(p.rings) * p.segments);
+  if (p.rings < 1) bad("funnel.rings", p.rings, "must be >= 1");
   require_triangles("funnel", 2.0 * p.segments * static_cast<double>(p.rings));
   std::vector<std::vector<Vec3>> rings;
   for (int j = 0; j <= p.rings; ++j) {
@@ -451,7 +433,7 @@ TriangleMesh make_bionic_punch(const BionicPunchParams& p) {
     bad("bionic_punch.tip_thickness", tip_thickness, "must be in [0, thickness] (m)");
   if (!(p.tip_width >= 0.0) || !(p.tip_width <= d.width))
     bad("bionic_punch.tip_width", p.tip_width, "must be in [0, width] (m)");
-  require_count("bionic_punch.stations", p.stations, 2);
+  if (p.stations < 2) bad("bionic_punch.stations", p.stations, "must be >= 2");
   require_triangles("bionic_punch", 8.0 * (static_cast<double>(p.stations) + 1.0));
   const double x_min = p.curve.minimum_x();
   if (!(p.curve(0.0) > p.curve(x_min)))

@@ -1,10 +1,7 @@
-#include <unistd.h>
-
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,27 +15,6 @@
 namespace clod {
 
 namespace {
-
-// About what one particle costs in a run: its state (~200 B), its share of the neighbour list
-// with contact histories (~8 pairs of ~100 B) and of the output buffers.
-constexpr double kBytesPerParticle = 1024.0;
-
-// A particle count must fit the machine's memory: count: 3000000000 is refused here, with its
-// key, instead of ending in std::bad_alloc (or a validate that never returns) later.
-void check_particle_count(const YamlReader& r, const char* key, long long count) {
-  const long pages = ::sysconf(_SC_PHYS_PAGES);
-  const long page = ::sysconf(_SC_PAGE_SIZE);
-  const double memory = pages > 0 && page > 0 ? static_cast<double>(pages) * page : 0.0;
-  const double needed = static_cast<double>(count) * kBytesPerParticle;
-  if (memory > 0.0 && needed > memory) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "%lld particles need about %.0f GB (about 1 kB each) and this machine has "
-                  "%.0f GB; lower %s",
-                  count, needed / 1e9, memory / 1e9, key);
-    r.fail(key, text);
-  }
-}
 
 std::string where(const YamlReader& r) {
   return r.file() + ":" + std::to_string(r.line()) + ": " + r.path();
@@ -337,7 +313,6 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
     }
     const long long count = r.integer("count", -1);
     if (count <= 0) r.fail("count", "a positive particle count is required");
-    check_particle_count(r, "count", count);
     p.count = static_cast<std::size_t>(count);
     p.material = r.text("material");
     p.size = parse_size(r);
@@ -419,7 +394,6 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
   const long long count = r.integer("count", 0);
   s.mass = r.non_negative("mass", 0.0);
   if ((count > 0) == (s.mass > 0.0)) r.fail("give either count (particles) or mass (kg)");
-  check_particle_count(r, "count", count);
   s.count = static_cast<std::size_t>(std::max(0LL, count));
   s.rate = r.non_negative("rate", 0.0);
   s.start_time = r.non_negative("start_time", 0.0);

@@ -160,13 +160,14 @@ TEST(ShapeCommand, RefusesWhatDoesNotApply) {
   // A count beyond any use is refused by name, not with std::bad_alloc or hours of work.
   r = run({"shape", "cylinder", "--segments", "2000000000", "--out", path});
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(contains(r.err, "cylinder.segments = 2e+09: must not exceed 65536")) << r.err;
+  EXPECT_TRUE(contains(r.err, "clod shape: error: cylinder: these divisions give 8e+09 triangles"))
+      << r.err;
   r = run({"shape", "funnel", "--rings", "2000000000", "--out", path});
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(contains(r.err, "funnel.rings = 2e+09: must not exceed 100000")) << r.err;
+  EXPECT_TRUE(contains(r.err, "funnel: these divisions give")) << r.err;
   r = run({"shape", "plate", "--divisions", "100000", "--out", path});
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(contains(r.err, "exceed 10^7 cells")) << r.err;
+  EXPECT_TRUE(contains(r.err, "plate: these divisions give")) << r.err;
   EXPECT_FALSE(contains(r.err, "bad_alloc")) << r.err;
 
   r = run({"shape", "sphere", "--out", path});

@@ -198,12 +198,15 @@ TEST(InitialState, AbsurdCountsAreRefusedBeforeAnythingIsAllocated) {
                           "    count: 1000\n    material: soil\n    radius: 0.001\n";
   const auto start = std::chrono::steady_clock::now();
   const std::string memory = error_of(box, {"particles.0.count=1000000000"});
-  // Refused by the memory estimate (the exit-code branch's check comes first, in GB).
-  EXPECT_NE(memory.find("particles[0].count"), std::string::npos) << memory;
-  EXPECT_NE(memory.find("particles need about"), std::string::npos) << memory;
+  EXPECT_NE(
+      memory.find("particles[0].count: the scene would have 1e+09 particles, which need about "
+                  "4.1 TB of memory"),
+      std::string::npos)
+      << memory;
   EXPECT_NE(memory.find("this machine has"), std::string::npos) << memory;
   const std::string index = error_of(box, {"particles.0.count=3000000000"});
   EXPECT_NE(index.find("particles[0].count"), std::string::npos) << index;
+  EXPECT_NE(index.find("more than Clod can index"), std::string::npos) << index;
   const std::string mass =
       error_of(kHeader +
                "factories:\n  - {region: {box: {min: [0, 0, 0], max: [1, 1, 1]}}, material: soil, "

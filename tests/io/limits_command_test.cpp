@@ -82,10 +82,9 @@ particles:
 };
 
 TEST_F(Limits, ValidateRefusesABillionParticlesAtOnce) {
-  refused(clod("validate box.yaml --set particles.0.count=1000000000"), "particles need about");
-  refused(clod("validate box.yaml --set particles.0.count=3000000000"), "particles need about");
-  refused(clod("run box.yaml --out run --set particles.0.count=1000000000"),
-          "particles need about");
+  refused(clod("validate box.yaml --set particles.0.count=1000000000"), "of memory");
+  refused(clod("validate box.yaml --set particles.0.count=3000000000"), "more than Clod can index");
+  refused(clod("run box.yaml --out run --set particles.0.count=1000000000"), "of memory");
   EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
@@ -122,10 +121,10 @@ TEST_F(Limits, ReposeDirectionsAndBinWidthAreBounded) {
 }
 
 TEST_F(Limits, ShapeDivisionsAreBounded) {
-  refused(clod("shape cylinder --out c.stl --segments 2000000000"), "must not exceed");
-  refused(clod("shape funnel --out f.stl --rings 2000000000"), "must not exceed");
-  refused(clod("shape punch-bionic --out b.stl --stations 2000000000"), "must not exceed");
-  refused(clod("shape plate --out p.stl --divisions 100000 100000"), "exceed");
+  refused(clod("shape cylinder --out c.stl --segments 2000000000"), "triangles");
+  refused(clod("shape funnel --out f.stl --rings 2000000000"), "triangles");
+  refused(clod("shape punch-bionic --out b.stl --stations 2000000000"), "triangles");
+  refused(clod("shape plate --out p.stl --divisions 100000 100000"), "triangles");
   EXPECT_FALSE(fs::exists(dir_ / "c.stl"));
 }
 
@@ -136,7 +135,7 @@ TEST_F(Limits, SceneShapeDivisionsAreBounded) {
          "interactions:\n  - {materials: [soil, soil], restitution: 0.5}\n"
          "meshes:\n  - {shape: {kind: funnel, segments: 64, rings: 200000000}, material: soil}\n"
          "particles:\n  - {material: soil, radius: 0.001, position: [0, 0, 0.5]}\n";
-  refused(clod("validate funnel.yaml"), "must not exceed");
+  refused(clod("validate funnel.yaml"), "triangles");
   refused(clod("validate funnel.yaml --set meshes.0.shape.rings=1e12"), "whole number");
 }
 

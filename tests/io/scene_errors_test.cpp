@@ -241,15 +241,15 @@ TEST(SceneErrors, SetBelowASingleValueOrAListIsNamed) {
 
 TEST(SceneErrors, CountBeyondTheMachinesMemoryIsNamed) {
   // count: 3000000000 ended in std::bad_alloc, count: 1000000000 in a validate that never returned.
-  for (const char* count : {"3000000000", "1000000000000"}) {
+  // (The limits themselves are scene_limits': memory, and 2^31 - 1 particles.)
+  for (const char* count : {"3000000000", "1000000000"}) {
     const std::string e = error_of(replace(
         kGood, "  - {material: glass, radius: 0.005, position: [0, 0, 0], velocity: [0.5, 0, 0]}",
         std::string("  - {box: {min: [0, 0, 0], max: [10, 10, 10]}, count: ") + count +
             ", material: glass, radius: 0.005}"));
     expect_no_library_text(e);
     EXPECT_NE(e.find("bad.yaml:7: particles[0].count: "), std::string::npos) << e;
-    EXPECT_NE(e.find("GB"), std::string::npos) << e;
-    EXPECT_NE(e.find("lower count"), std::string::npos) << e;
+    EXPECT_NE(e.find("ower the count"), std::string::npos) << e;
   }
   const std::string factory =
       error_of(kGood +
