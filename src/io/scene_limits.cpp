@@ -45,13 +45,16 @@ double factory_particle_estimate(const FactorySpec& spec) {
 void check_particle_memory(double particles, std::size_t planes, const std::string& where) {
   char count[32];
   std::snprintf(count, sizeof count, "%.4g", particles);
-  if (particles > kMaxParticles) {
-    throw SceneError(where + ": the scene would have " + count +
-                     " particles, more than Clod can index (2^31 - 1); lower the count");
-  }
   const double per_particle = kBytesPerParticle + 64.0 * static_cast<double>(planes);
   const double needed = particles * per_particle;
   const double memory = physical_memory_bytes();
+  if (particles > kMaxParticles) {
+    throw SceneError(where + ": the scene would have " + count +
+                     " particles, more than Clod can index (2^31 - 1), and they would need about " +
+                     format_bytes(needed) + " of memory" +
+                     (memory > 0.0 ? " (this machine has " + format_bytes(memory) + ")" : "") +
+                     "; lower the count");
+  }
   if (memory > 0.0 && needed > memory) {
     throw SceneError(where + ": the scene would have " + count + " particles, which need about " +
                      format_bytes(needed) + " of memory (" + format_bytes(per_particle) +

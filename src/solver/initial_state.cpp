@@ -39,7 +39,8 @@ class TriangleBins {
     const double max_cells = 4.0 * static_cast<double>(triangles) + 1024.0;
     double size = std::max({hi.x - lo.x, hi.y - lo.y, columns ? 0.0 : hi.z - lo.z}) /
                   std::cbrt(std::max(1.0, static_cast<double>(triangles)));
-    size = std::max(size, 1e-12);
+    // No smaller than the growth: a fine mesh would otherwise put each triangle in many cells.
+    size = std::max({size, 2.0 * grow, 1e-12});
     for (;;) {
       double total = 1.0;
       for (int a = 0; a < 3; ++a) {
