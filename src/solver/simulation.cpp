@@ -338,10 +338,10 @@ void Simulation::step() {
                              : INFINITY;
     const bool relax = time_ < settings_.relax_time;
     const double relax_speed = settings_.relax_speed;
-#pragma omp parallel for reduction(top_two                        \
-                                   : moved) reduction(|           \
-                                                      : too_fast) \
-    schedule(static) if (n > kParallelMinimum)
+    // clang-format off
+#pragma omp parallel for reduction(top_two : moved) reduction(| : too_fast) schedule(static) \
+    if (n > kParallelMinimum)
+    // clang-format on
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
       p.angular_velocity[i] = spin_kick_with_dry_rolling(
