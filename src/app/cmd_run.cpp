@@ -68,7 +68,8 @@ nlohmann::json state_json(const Simulation& sim) {
           {"contacts_per_particle", 2.0 * static_cast<double>(sim.active_pair_contacts()) / n},
           {"kinetic_energy", sim.kinetic_energy()},
           {"neighbor_pairs", sim.neighbors().pair_count()},
-          {"neighbor_builds", sim.neighbors().builds()}};
+          {"neighbor_builds", sim.neighbors().builds()},
+          {"tool_rebuilds", sim.tool_rebuilds()}};
 }
 
 RunWriterOptions section_options(const OutputSpec& out) {

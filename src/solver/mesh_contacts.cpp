@@ -246,6 +246,14 @@ void MeshContacts::restore(Saved saved, const std::vector<MeshBody>& meshes) {
   }
 }
 
+bool MeshContacts::is_candidate(std::size_t i, std::uint32_t mesh, std::uint32_t triangle) const {
+  if (i + 1 >= offsets_.size()) return false;
+  for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+    if (candidate_mesh_[k] == mesh && candidate_triangle_[k] == triangle) return true;
+  }
+  return false;
+}
+
 std::size_t MeshContacts::active_contacts() const {
   std::size_t count = 0;
   for (const MeshContactSlot& s : slots_) count += s.mesh >= 0 ? 1 : 0;

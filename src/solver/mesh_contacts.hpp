@@ -58,6 +58,8 @@ class MeshContacts {
                              Vec3* mesh_torque);
 
   std::size_t active_contacts() const;
+  /// Whether triangle `triangle` of mesh `mesh` is among particle i's candidates (for tests).
+  bool is_candidate(std::size_t i, std::uint32_t mesh, std::uint32_t triangle) const;
   /// Largest displacement of any mesh vertex since the last build (m).
   double max_mesh_displacement(const std::vector<MeshBody>& meshes) const;
 

@@ -176,6 +176,22 @@ void Simulation::rebuild() {
   pair_active_.assign(pairs, 0);
 }
 
+void Simulation::rebuild_tool_candidates(double particle_moved) {
+  ScopedPhase phase(timers_.neighbor);
+  // Only a tool has moved far: no particle pair can have come into range, so the particle list
+  // stands and only the particles' candidate triangles are searched again, from where the
+  // particles are now. Those stay complete while a particle's displacement plus the tool's since
+  // this search stay within the skin; the criterion in step() measures the particle's from the
+  // list's reference positions instead, and the particle may already have used `particle_moved`
+  // of that, so this search reaches that much farther (docs/performance.md).
+  const std::size_t n = particles_.size();
+  std::vector<std::size_t> same_slot(n);
+  for (std::size_t i = 0; i < n; ++i) same_slot[i] = i;
+  mesh_contacts_.build(particles_, meshes_, skin_ + cohesive_gap_bound_ + particle_moved, same_slot,
+                       listed_count_);
+  ++tool_rebuilds_;
+}
+
 void Simulation::compute_forces(double history_dt, bool kick) {
   compute_pair_forces(history_dt);
   reduce_forces(history_dt, kick);
@@ -374,7 +390,11 @@ void Simulation::step() {
   const double first = std::sqrt(moved.first), second = std::sqrt(moved.second);
   // Without particles a moving tool has nothing to find (and the skin may still be zero).
   const bool tool_rebuild = n > 0 && tool_moved + first > skin_;
-  if (pending_insertions_ || first + second > skin_ || tool_rebuild) rebuild();
+  if (pending_insertions_ || first + second > skin_) {
+    rebuild();
+  } else if (tool_rebuild) {
+    rebuild_tool_candidates(first);
+  }
   compute_forces(dt, true);
   if (time_ < settings_.relax_time) {
     // The closing half kick of a deep overlap would undo the cap in the state that is written.

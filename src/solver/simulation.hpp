@@ -91,6 +91,7 @@ class Simulation {
   /// Force and torque the particles exert on mesh m this step.
   Wrench mesh_wrench(std::size_t m) const;
   std::size_t active_mesh_contacts() const { return mesh_contacts_.active_contacts(); }
+  const MeshContacts& mesh_contacts() const { return mesh_contacts_; }
   /// True when every factory has inserted all its particles.
   bool factories_finished() const;
 
@@ -114,6 +115,9 @@ class Simulation {
   const PhaseTimers& timers() const { return timers_; }
   PhaseTimers& timers() { return timers_; }
   std::size_t lost_particles() const { return lost_; }
+  /// Searches of the tools' candidates alone, without the particle list (since this process
+  /// started: not in a checkpoint).
+  std::size_t tool_rebuilds() const { return tool_rebuilds_; }
 
   /// The evolving state (after initialize()), and its restoration into a simulation built
   /// from the same scene. Throws InputError if the state does not fit the scene.
@@ -130,6 +134,8 @@ class Simulation {
 
  private:
   void rebuild();
+  /// Searches only the tools' candidate triangles again, when only a tool moved far enough.
+  void rebuild_tool_candidates(double particle_moved);
   /// The skin for the next list when the scene sets none: long enough for about eight steps
   /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
   double adaptive_skin() const;
@@ -170,6 +176,7 @@ class Simulation {
   bool initialized_ = false;
   bool pending_insertions_ = false;
   std::size_t lost_ = 0;
+  std::size_t tool_rebuilds_ = 0;
   std::vector<Vec3> reference_position_;      // positions at the last rebuild
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]

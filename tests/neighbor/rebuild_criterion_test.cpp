@@ -2,11 +2,15 @@
 // of cohesive soil spheres, at every step every pair within the contact law's range is in the
 // neighbour list (checked by brute force), with the adaptive skin and the two-largest-
 // displacements criterion; the adaptive skin is at its floor at rest and grows with the speed.
+// Likewise every triangle of a moving tool within range of a particle is among its candidates,
+// when only the tool's candidates are searched again.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 
+#include "geometry/closest_point.hpp"
+#include "geometry/shapes.hpp"
 #include "support/two_body.hpp"
 
 namespace clod {
@@ -67,6 +71,110 @@ TEST(RebuildCriterion, EveryPairInRangeIsListedAtEveryStep) {
   // 2 m/s at 20 us per step: the lists must be rebuilt, but far less often than every step.
   EXPECT_GT(sim->neighbors().builds(), 20u);
   EXPECT_LT(sim->neighbors().builds(), 300u);
+}
+
+TEST(RebuildCriterion, EveryTriangleOfAMovingToolInRangeIsACandidateAtEveryStep) {
+  // A slow gas (0.1 m/s at most per axis) that a tessellated plate, rising at 1 m/s from 4 mm
+  // below, reaches after about 200 steps and then sweeps up: the tool moves far more than the
+  // particles, so most searches are of the tool's candidates alone, while the particles' own
+  // displacement since the list was built counts too. Soil and steel are cohesive here, so the
+  // range reaches beyond contact.
+  Domain box;
+  box.bounded = true;
+  box.min = {-0.005, -0.005, -0.005};
+  box.max = {0.025, 0.025, 0.025};
+  auto sim = test::make_simulation({test::soil(), test::steel()}, sticky(), {}, 2e-5, {}, box);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 5; ++k) {
+        const Vec3 x{(i + 0.5) * 3e-3 + 1e-4 * u(rng), (j + 0.5) * 3e-3 + 1e-4 * u(rng),
+                     (k + 0.5) * 3e-3 + 1e-4 * u(rng)};
+        const Vec3 v{0.1 * (2 * u(rng) - 1), 0.1 * (2 * u(rng) - 1), 0.1 * (2 * u(rng) - 1)};
+        sim->add_particle(test::sphere(x, 0.8e-3 + 0.4e-3 * u(rng), v));
+      }
+  MeshBody plate;
+  plate.name = "plate";
+  plate.local = make_plate({0.024, 0.024, 0.002, 12, 12});
+  translate(plate.local, {0.009, 0.009, -0.0035});
+  plate.material = 1;
+  plate.motion.kind = PrescribedMotion::Kind::kTranslation;
+  plate.motion.velocity = {0, 0, 1.0};
+  sim->add_mesh(plate);
+  const double gap = sim->materials().max_cohesive_gap(1.2e-3);
+  ASSERT_GT(gap, 0.0);
+  std::size_t checked = 0;
+  for (int s = 0; s < 400; ++s) {
+    sim->step();
+    const Particles& p = sim->particles();
+    const MeshBody& tool = sim->meshes()[0];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double reach = p.radius[i] + gap;
+      for (std::uint32_t t = 0; t < tool.local.triangles.size(); ++t) {
+        const TriangleIndices& tri = tool.local.triangles[t];
+        const ClosestPoint cp = closest_point_on_triangle(p.position[i], tool.world[tri[0]],
+                                                          tool.world[tri[1]], tool.world[tri[2]]);
+        if (norm2(p.position[i] - cp.point) >= reach * reach) continue;
+        ASSERT_TRUE(sim->mesh_contacts().is_candidate(i, 0, t))
+            << "particle " << i << ", triangle " << t << " at step " << s;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 2000u) << "the plate should sweep up many particles";
+  EXPECT_GT(sim->tool_rebuilds(), 20u) << "the tool's candidates alone were searched again";
+}
+
+TEST(RebuildCriterion, AToolOnlySearchReachesAsFarAsTheParticleHasAlreadyMoved) {
+  // One sphere 0.33 mm beyond a plate's reach, a fixed 0.4 mm skin. The sphere flies away from
+  // the plate at 1 m/s while the plate rises at 0.5 m/s; after 14 steps (0.42 mm together) only
+  // the plate's candidates are searched again: the sphere has moved 0.28 mm of its skin, the gap
+  // is 0.47 mm, more than the skin. Then the sphere turns back. It returns through its list's
+  // reference position, so its displacement from there first shrinks, and the criterion next
+  // fires after 22.7 steps, when the two have closed 0.68 mm: a search from where the sphere
+  // was, reaching only the skin, misses the contact that starts 16 steps after it.
+  const double r = 1e-3, v_sphere = 1.0, v_plate = 0.5, dt = 2e-5;
+  MaterialTable table({test::soil(), test::steel()});
+  Interaction dry;
+  dry.restitution = 0.5;
+  dry.static_friction = 0.5;
+  for (int a = 0; a < 2; ++a)
+    for (int b = a; b < 2; ++b) table.set_interaction(a, b, dry);
+  SimulationSettings settings;
+  settings.time_step = dt;
+  settings.skin = 0.4e-3;
+  Simulation sim(std::move(table), Domain{}, {}, settings);
+  sim.add_particle(test::sphere({0, 0, r + 0.33e-3}, r, {0, 0, v_sphere}));
+  MeshBody plate;
+  plate.name = "plate";
+  plate.local = make_plate({0.02, 0.02, 0.002, 4, 4});  // top face z = 0
+  plate.material = 1;
+  plate.motion.kind = PrescribedMotion::Kind::kTranslation;
+  plate.motion.velocity = {0, 0, v_plate};
+  sim.add_mesh(plate);
+  int turned_at = -1, checked = 0;
+  for (int s = 0; s < 60; ++s) {
+    sim.step();
+    if (turned_at < 0 && sim.tool_rebuilds() == 1) {
+      turned_at = s;
+      sim.particles().velocity[0] = {0, 0, -v_sphere};
+    }
+    const Vec3 x = sim.particles().position[0];
+    const MeshBody& tool = sim.meshes()[0];
+    for (std::uint32_t t = 0; t < tool.local.triangles.size(); ++t) {
+      const TriangleIndices& tri = tool.local.triangles[t];
+      const ClosestPoint cp =
+          closest_point_on_triangle(x, tool.world[tri[0]], tool.world[tri[1]], tool.world[tri[2]]);
+      if (norm2(x - cp.point) >= r * r) continue;
+      ASSERT_TRUE(sim.mesh_contacts().is_candidate(0, 0, t)) << "triangle " << t << " step " << s;
+      ++checked;
+    }
+    if (checked > 0) break;  // the first contact is the one that matters
+  }
+  EXPECT_EQ(turned_at, 13) << "the first tool-only search comes after 14 steps";
+  EXPECT_GT(checked, 0) << "the sphere reaches the plate";
+  EXPECT_EQ(sim.neighbors().builds(), 1u) << "one sphere: its list is never rebuilt";
 }
 
 TEST(RebuildCriterion, AdaptiveSkinIsAtItsFloorAtRestAndGrowsWithSpeed) {
