@@ -30,6 +30,7 @@ add_library(clod_io STATIC
   io/particle_csv.cpp
   io/atomic_file.cpp
   io/vtk_writer.cpp
+  io/output_folder.cpp
   io/run_writer.cpp
   io/checkpoint.cpp
   io/mesh_builder.cpp

@@ -52,6 +52,7 @@ clod_test(io_tests
   io/punch_shapes_test.cpp
   io/initial_state_test.cpp
   io/limits_command_test.cpp
+  io/overwrite_test.cpp
 )
 add_dependencies(io_tests clod)
 clod_test(app_tests

@@ -82,16 +82,37 @@ RunWriterOptions section_options(const OutputSpec& out) {
   return w;
 }
 
-// The run's step count, refused when it cannot be run (overflow, or more than 10^12 steps).
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+// The run's step count, refused when it cannot be run: a time step that is not a positive
+// finite number (materials whose Rayleigh time under- or overflows), a count that overflows or
+// exceeds 10^12, and a run with no step at all.
 long long planned_steps(const SceneSpec& scene, const BuiltScene& built) {
+  if (!(built.time_step > 0.0) || !std::isfinite(built.time_step)) {
+    throw SceneError(scene.file + ": the time step is " + number(built.time_step) +
+                     " s, not a positive finite number (the Rayleigh time is " +
+                     number(built.rayleigh_time) +
+                     " s); check simulation.time_step and the materials' density and "
+                     "shear_modulus");
+  }
   const double planned = built.end_time / built.time_step;
   if (!std::isfinite(planned) || planned > 1e12) {
-    throw SceneError(scene.file + ": simulation.end_time / time step = " + std::to_string(planned) +
+    throw SceneError(scene.file + ": simulation.end_time / time step = " + number(planned) +
                      " steps: too many to run; check end_time and the materials (the time step "
                      "is " +
-                     std::to_string(built.time_step) + " s)");
+                     number(built.time_step) + " s)");
   }
-  return std::llround(planned);
+  const long long steps = std::llround(planned);
+  if (steps < 1) {
+    throw SceneError(scene.file + ": simulation.end_time: the run would have no step (end_time " +
+                     number(built.end_time) + " s, time step " + number(built.time_step) +
+                     " s); raise end_time");
+  }
+  return steps;
 }
 
 // Digest of the scene without what a restart may change (simulation.end_time, output).
@@ -104,52 +125,79 @@ std::string physics_digest(const std::string& resolved) {
   return "fnv1a64:" + fnv1a_digest(out.c_str());
 }
 
-void run_scene(const RunOptions& o) {
-  const SceneSpec scene = load_scene(o.scene, o.sets);
-  BuiltScene built = build_scene(scene);
-  check_output_folder(o.out, o.overwrite);
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  Simulation& sim = *built.simulation;
-  const std::string digest = "fnv1a64:" + fnv1a_digest(scene.resolved);
-  const std::string physics = physics_digest(scene.resolved);
-  // Everything that can refuse the run is checked before the output folder is touched.
-  std::optional<MechanismState> restored_mechanism;
-  if (o.restart.empty()) {
-    sim.initialize();
-  } else {
-    LoadedCheckpoint checkpoint = read_checkpoint(o.restart);
-    if (checkpoint.physics_digest != physics && !o.allow_scene_change) {
-      throw SceneError(o.restart + ": was written for a different scene (" +
-                       checkpoint.physics_digest + ", this one " + physics +
-                       "); a restart may change only simulation.end_time and output. Restart "
-                       "with the scene that wrote it, or pass --allow-scene-change to continue "
-                       "anyway");
+// Everything that can refuse a run, checked before its output folder is touched, by `clod run`
+// and `clod validate` alike: the scene (its memory and size limits included), the time step and
+// the step count, the output folder (when one is given), the checkpoint of a restart and its
+// compatibility with the scene, the mechanism's model, and at least one step left to run.
+struct PreparedRun {
+  PreparedRun(const std::string& scene_path, const std::vector<std::string>& sets,
+              const std::string& out, bool overwrite, const std::string& restart,
+              bool allow_scene_change)
+      : scene(load_scene(scene_path, sets)), built(build_scene(scene)) {
+    total_steps = planned_steps(scene, built);
+    if (!out.empty()) check_output_folder(out, overwrite);
+    Simulation& sim = *built.simulation;
+    digest = "fnv1a64:" + fnv1a_digest(scene.resolved);
+    physics = physics_digest(scene.resolved);
+    std::optional<MechanismState> restored_mechanism;
+    if (restart.empty()) {
+      sim.initialize();
+    } else {
+      LoadedCheckpoint checkpoint = read_checkpoint(restart);
+      if (checkpoint.physics_digest != physics && !allow_scene_change) {
+        throw SceneError(restart + ": was written for a different scene (" +
+                         checkpoint.physics_digest + ", this one " + physics +
+                         "); a restart may change only simulation.end_time and output. Restart "
+                         "with the scene that wrote it, or pass --allow-scene-change to continue "
+                         "anyway");
+      }
+      check_mechanism_restart(scene.mechanism.has_value(), checkpoint.mechanism.has_value(),
+                              restart);
+      restored_mechanism = std::move(checkpoint.mechanism);
+      sim.restore_state(std::move(checkpoint.state));
+      if (sim.step_index() >= total_steps) {
+        throw SceneError(scene.file + ": simulation.end_time: " + number(built.end_time) + " s (" +
+                         std::to_string(total_steps) + " steps), but the checkpoint " + restart +
+                         " is already at t = " + number(sim.time()) + " s (step " +
+                         std::to_string(sim.step_index()) +
+                         "): no step is left to run; raise end_time");
+      }
+      if (checkpoint.scene_digest != digest) {
+        std::fprintf(stderr, "note: %s: continuing with changed %s\n", restart.c_str(),
+                     checkpoint.physics_digest == physics ? "end_time or output settings"
+                                                          : "scene (--allow-scene-change)");
+      }
     }
-    if (checkpoint.scene_digest != digest) {
-      std::fprintf(stderr, "note: %s: continuing with changed %s\n", o.restart.c_str(),
-                   checkpoint.physics_digest == physics ? "end_time or output settings"
-                                                        : "scene (--allow-scene-change)");
+    if (scene.mechanism) {
+      mechanism.emplace(*scene.mechanism, scene.simulation.gravity, sim,
+                        restored_mechanism ? &*restored_mechanism : nullptr);
     }
-    check_mechanism_restart(scene.mechanism.has_value(), checkpoint.mechanism.has_value(),
-                            o.restart);
-    restored_mechanism = std::move(checkpoint.mechanism);
-    sim.restore_state(std::move(checkpoint.state));
   }
+  PreparedRun(const PreparedRun&) = delete;
+  PreparedRun& operator=(const PreparedRun&) = delete;
+
+  /// Steps still to run (from the checkpoint's step on a restart).
+  long long steps_left() const { return total_steps - built.simulation->step_index(); }
+
+  SceneSpec scene;
+  BuiltScene built;
+  long long total_steps = 0;  ///< from t = 0 to end_time
+  std::string digest;         ///< of the resolved scene
+  std::string physics;        ///< without end_time and output (physics_digest)
   std::optional<MechanismRun> mechanism;
-  if (scene.mechanism) {
-    mechanism.emplace(*scene.mechanism, scene.simulation.gravity, sim,
-                      restored_mechanism ? &*restored_mechanism : nullptr);
-  }
-  const long long total_steps = planned_steps(scene, built);
-  if (sim.step_index() >= total_steps) {
-    throw SceneError(scene.file + ": simulation.end_time: " +
-                     (o.restart.empty() ? std::string("the run would have no step (end_time ") +
-                                              std::to_string(built.end_time) + " s, time step " +
-                                              std::to_string(built.time_step) + " s)"
-                                        : "the checkpoint is already at t = " +
-                                              std::to_string(sim.time()) + " s") +
-                     "; raise end_time");
-  }
+};
+
+void run_scene(const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  // Nothing is written before every check has passed.
+  PreparedRun prepared(o.scene, o.sets, o.out, o.overwrite, o.restart, o.allow_scene_change);
+  const SceneSpec& scene = prepared.scene;
+  BuiltScene& built = prepared.built;
+  std::optional<MechanismRun>& mechanism = prepared.mechanism;
+  const std::string& digest = prepared.digest;
+  const std::string& physics = prepared.physics;
+  const long long total_steps = prepared.total_steps;
+  Simulation& sim = *built.simulation;
   RunWriter writer(o.out, scene.resolved, section_options(scene.output), built.material_names,
                    o.overwrite);
   nlohmann::json record = {
@@ -173,16 +221,16 @@ void run_scene(const RunOptions& o) {
   };
   writer.write_run_json(record);
 
-  if (mechanism) mechanism->open_output(o.out);
-  const auto wall_start = std::chrono::steady_clock::now();
+  if (mechanism) mechanism->open_output(writer.dir().string());
+  auto wall_start = std::chrono::steady_clock::now();
   auto timed_start = wall_start;
   auto frame = [&] {
     ScopedPhase phase(sim.timers().output);
     writer.write_frame(sim);
   };
-  const std::filesystem::path checkpoints = std::filesystem::path(o.out) / "checkpoint";
   auto checkpoint = [&](const char* name) {
     ScopedPhase phase(sim.timers().output);
+    const std::filesystem::path checkpoints = writer.dir() / "checkpoint";
     std::filesystem::create_directories(checkpoints);
     write_checkpoint((checkpoints / name).string(), sim.save_state(), digest, physics,
                      mechanism ? std::optional(mechanism->save()) : std::nullopt);
@@ -206,6 +254,16 @@ void run_scene(const RunOptions& o) {
   const double forces_interval = scene.output.forces_interval;
   double next_forces = next_after(sim.time(), forces_interval);
   if (forces_interval > 0.0 && o.restart.empty()) writer.write_forces(sim);
+  // The run has started, its first state is written: with --overwrite it replaces the earlier
+  // run now (until here, that run was untouched and a failure removed the new folder). Deleting
+  // the earlier run is not part of this one's wall time.
+  {
+    const auto commit_start = std::chrono::steady_clock::now();
+    writer.commit();
+    const auto commit_time = std::chrono::steady_clock::now() - commit_start;
+    wall_start += commit_time;
+    timed_start += commit_time;
+  }
   const std::int64_t first_step = sim.step_index();
   const std::optional<StopSpec>& stop = scene.simulation.stop;
   const double stop_interval =
@@ -322,23 +380,24 @@ void run_scene(const RunOptions& o) {
               scene.output.vtk ? "particles.pvd + particles/*.vtu, " : "");
 }
 
-// clod validate: the checks of clod run, without running.
-void validate_scene(const std::string& path, const std::vector<std::string>& sets) {
-  const SceneSpec scene = load_scene(path, sets);
-  BuiltScene built = build_scene(scene);
-  built.simulation->initialize();
-  const long long steps = planned_steps(scene, built);
-  if (steps < 1) {
-    throw SceneError(scene.file + ": simulation.end_time: the run would have no step (end_time " +
-                     std::to_string(built.end_time) + " s, time step " +
-                     std::to_string(built.time_step) + " s); raise end_time");
+// clod validate: the checks of clod run (the output folder's with --out), without running.
+void validate_scene(const RunOptions& o) {
+  const PreparedRun prepared(o.scene, o.sets, o.out, o.overwrite, o.restart, o.allow_scene_change);
+  const SceneSpec& scene = prepared.scene;
+  const BuiltScene& built = prepared.built;
+  const Simulation& sim = *built.simulation;
+  std::string steps = std::to_string(prepared.steps_left()) + " steps";
+  if (!o.restart.empty()) {
+    steps += " (from the checkpoint's step " + std::to_string(sim.step_index()) +
+             ", t = " + number(sim.time()) + " s, to step " + std::to_string(prepared.total_steps) +
+             ")";
   }
   std::printf(
       "%s: valid; %zu particles, %zu materials, %zu walls; time step %.4g s "
-      "(%.1f %% of the Rayleigh time %.4g s), %lld steps\n",
-      scene.file.c_str(), built.simulation->particles().size(), scene.materials.size(),
-      scene.walls.size(), built.time_step, 100.0 * built.time_step / built.rayleigh_time,
-      built.rayleigh_time, steps);
+      "(%.1f %% of the Rayleigh time %.4g s), %s\n",
+      scene.file.c_str(), sim.particles().size(), scene.materials.size(), scene.walls.size(),
+      built.time_step, 100.0 * built.time_step / built.rayleigh_time, built.rayleigh_time,
+      steps.c_str());
 }
 
 }  // namespace
@@ -361,7 +420,8 @@ void register_run_command(CLI::App& app) {
           "STEPS"));
   run->add_option("--restart", options->restart,
                   "Continue from a checkpoint (DIR/checkpoint/*.ckpt) of this scene");
-  run->add_flag("--overwrite", options->overwrite, "Replace an earlier run in --out");
+  run->add_flag("--overwrite", options->overwrite,
+                "Replace an earlier run in --out, once the new one has started");
   run->add_flag("--allow-scene-change", options->allow_scene_change,
                 "With --restart: continue even if the scene differs from the checkpoint's in "
                 "more than end_time and output");
@@ -370,12 +430,20 @@ void register_run_command(CLI::App& app) {
 }
 
 void register_validate_command(CLI::App& app) {
-  auto scene_path = std::make_shared<std::string>();
-  auto sets = std::make_shared<std::vector<std::string>>();
-  CLI::App* validate = app.add_subcommand("validate", "Check a scene file without running it");
-  validate->add_option("scene", *scene_path, "Scene file (YAML)")->required();
-  validate->add_option("--set", *sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
-  validate->callback([scene_path, sets] { validate_scene(*scene_path, *sets); });
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check a scene file (and a restart or an output folder) without running it");
+  validate->add_option("scene", options->scene, "Scene file (YAML)")->required();
+  validate->add_option("--set", options->sets,
+                       "Override a scene entry: KEY.PATH=VALUE (repeatable)");
+  validate->add_option("--restart", options->restart,
+                       "Check a restart from this checkpoint as clod run --restart would");
+  validate->add_flag("--allow-scene-change", options->allow_scene_change,
+                     "With --restart: as clod run --allow-scene-change");
+  validate->add_option("--out,-o", options->out,
+                       "Check this output folder as clod run --out would (nothing is written)");
+  validate->add_flag("--overwrite", options->overwrite, "With --out: as clod run --overwrite");
+  validate->callback([options] { validate_scene(*options); });
 }
 
 }  // namespace clod

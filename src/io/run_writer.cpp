@@ -10,28 +10,13 @@
 
 namespace clod {
 
-void check_output_folder(const std::filesystem::path& dir, bool overwrite) {
-  if (!overwrite && std::filesystem::exists(dir / "run.json")) {
-    throw RefusedError(dir.string() +
-                       ": holds an earlier run (run.json); choose another --out "
-                       "or pass --overwrite to replace it");
-  }
-}
-
 RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scene,
                      RunWriterOptions options, std::vector<std::string> material_names,
                      bool overwrite)
-    : dir_(std::move(dir)), options_(options), material_names_(std::move(material_names)) {
-  check_output_folder(dir_, overwrite);
-  create_folder(dir_, "--out");
-  if (overwrite) {
-    for (const char* stale : {"particles.csv", "particles.pvd", "run.json", "forces.csv",
-                              "section.csv", "mechanism.csv"}) {
-      std::filesystem::remove(dir_ / stale);
-    }
-    std::filesystem::remove_all(dir_ / "particles");
-    std::filesystem::remove_all(dir_ / "checkpoint");
-  }
+    : folder_(std::move(dir), overwrite),
+      dir_(folder_.dir()),
+      options_(options),
+      material_names_(std::move(material_names)) {
   write_file_atomically(dir_ / "scene.yaml", resolved_scene + "\n");
   if (options_.particles_csv) {
     csv_.open(dir_ / "particles.csv", std::ios::binary | std::ios::trunc);
@@ -41,6 +26,11 @@ RunWriter::RunWriter(std::filesystem::path dir, const std::string& resolved_scen
     csv_ << kParticleCsvHeader << '\n';
   }
   if (options_.vtk) create_folder(dir_ / "particles", "--out");
+}
+
+void RunWriter::commit() {
+  folder_.commit();
+  dir_ = folder_.dir();
 }
 
 void RunWriter::write_frame(const Simulation& simulation) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output_folder.hpp"
 #include "io/vtk_writer.hpp"
 #include "solver/simulation.hpp"
 
@@ -25,9 +26,14 @@ struct RunWriterOptions {
 class RunWriter {
  public:
   /// Creates the folder and writes scene.yaml. Refuses a folder that already holds a run unless
-  /// `overwrite` (then only Clod's own files are replaced).
+  /// `overwrite`: then the run is written into a sibling folder that commit() puts in place of
+  /// `dir` (OutputFolder), and a run that fails before commit() leaves `dir` as it was.
   RunWriter(std::filesystem::path dir, const std::string& resolved_scene, RunWriterOptions options,
             std::vector<std::string> material_names, bool overwrite);
+
+  /// The run has started (its first state is written): it replaces the earlier run in `dir`,
+  /// and dir() is `dir` from now on. Nothing when there was no earlier folder to replace.
+  void commit();
 
   void write_frame(const Simulation& simulation);
   /// Appends the wrench on every mesh to DIR/forces.csv (write_frame does it too, unless
@@ -36,10 +42,12 @@ class RunWriter {
   /// Appends the particles inside the section box to DIR/section.csv.
   void write_section(const Simulation& simulation);
   void write_run_json(const nlohmann::json& record) const;
+  /// Where the run is written now (a sibling of --out until commit()).
   const std::filesystem::path& dir() const { return dir_; }
   std::size_t frames() const { return frames_; }
 
  private:
+  OutputFolder folder_;  // first: its destructor removes an uncommitted sibling, files closed
   std::filesystem::path dir_;
   RunWriterOptions options_;
   std::vector<std::string> material_names_;
@@ -47,8 +55,5 @@ class RunWriter {
   std::vector<PvdEntry> pvd_;
   std::size_t frames_ = 0;
 };
-
-/// Throws RefusedError (exit 3) if `dir` holds an earlier run and `overwrite` is false.
-void check_output_folder(const std::filesystem::path& dir, bool overwrite);
 
 }  // namespace clod

@@ -315,10 +315,11 @@ void check_run_length(const SceneSpec& scene, const BuiltScene& built, double pa
   const double work = steps * particles;
   if (work > kMaxParticleSteps) {
     throw SceneError(scene.file + ": simulation.end_time: " + fixed(steps) + " steps of " +
-                     fixed(particles) + " particles are " + fixed(work) +
-                     " particle-steps, about " + fixed(work / 1e8 / 3.156e7) +
-                     " years even at 10^8 particle-steps/s; shorten end_time, coarsen the "
-                     "particles or lower their count");
+                     fixed(built.time_step) + " s for " + fixed(particles) + " particles are " +
+                     fixed(work) + " particle-steps, about " + fixed(work / 1e8 / 3.156e7) +
+                     " years even at 10^8 particle-steps/s; shorten end_time, check the time "
+                     "step (set by the materials' density and shear_modulus with time_step: "
+                     "auto), coarsen the particles or lower their count");
   }
 }
 
