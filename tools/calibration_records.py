@@ -9,6 +9,10 @@ tool copies exactly those files between the run folder and a small records folde
 
   tools/calibration_records.py save    runs/calibration-stick docs/results/calibration-stick/records
   tools/calibration_records.py restore docs/results/calibration-stick/records runs/calibration-stick
+  tools/calibration_records.py table   docs/results/calibration-stick/records
+
+`table` prints the finished points as a Markdown table (stage, number, factor values, status,
+angle over all directions and its spread, the attempts' stop reasons and wall times).
 
 `save` copies the records of the points that have finished (a point.json exists; a point still
 running has none), so the records folder never holds a half-written point. `restore` copies
@@ -55,7 +59,39 @@ def copy(source: pathlib.Path, destination: pathlib.Path) -> int:
     return count
 
 
+def table(root: pathlib.Path) -> str:
+    import json
+
+    rows = []
+    for path in sorted(root.glob("*/point-*/point.json")):
+        p = json.loads(path.read_text())
+        factors = p.get("values", {})
+        m = p.get("measurement") or {}
+        attempts = p.get("attempts", [])
+        stops = ", ".join(
+            f"seed {a.get('seed')}: {a.get('stop_reason') or 'failed'} at "
+            f"{(a.get('run') or {}).get('time', float('nan')):.2f} s, {a.get('wall_seconds', 0):.0f} s wall"
+            for a in attempts)
+        angle = f"{p['angle']:.2f}" if p.get("status") == "ok" else "–"
+        spread = f"{m['spread']:.2f}" if p.get("status") == "ok" and "spread" in m else "–"
+        status = p.get("status", "?") + (f" ({p.get('failure_kind')})" if p.get("failure_kind") else "")
+        values = " | ".join(f"{factors[k]:.3g}" for k in sorted(factors))
+        rows.append((p.get("stage", path.parts[-3]), p.get("number"), values, status, angle, spread, stops,
+                     sorted(factors)))
+    if not rows:
+        return "no finished points"
+    names = rows[0][7]
+    out = ["| stage | no. | " + " | ".join(names) + " | status | angle (deg) | spread (deg) | attempts |",
+           "|---|---:|" + "---:|" * len(names) + "---|---:|---:|---|"]
+    for r in rows:
+        out.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]} | {r[6]} |")
+    return "\n".join(out)
+
+
 def main(argv):
+    if len(argv) == 3 and argv[1] == "table":
+        print(table(pathlib.Path(argv[2])))
+        return
     if len(argv) != 4 or argv[1] not in ("save", "restore"):
         sys.exit(__doc__)
     count = copy(pathlib.Path(argv[2]), pathlib.Path(argv[3]))
