@@ -65,6 +65,8 @@ void MechanismRun::open_output(const std::string& out_dir) {
   csv_ << "time";
   const auto names = m.joint_names();
   for (const std::string& j : names) csv_ << "," << j << ".position," << j << ".rate";
+  // The soil's generalised force on each joint (N m or N), e.g. its opening torque on a jaw.
+  for (const std::string& j : names) csv_ << "," << j << ".soil";
   for (const std::string& n : body_labels_) {
     for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) csv_ << "," << n << "." << c;
   }
@@ -99,6 +101,10 @@ void MechanismRun::write_row() {
     const JointState s = m.joint_state(j);
     write_exact(csv_, s.position);
     write_exact(csv_, s.velocity);
+  }
+  for (int j : joints_) {
+    std::snprintf(buffer, sizeof buffer, ",%.6g", m.applied_joint_force(j));
+    csv_ << buffer;
   }
   for (int b : bodies_) {
     const Wrench w = coupling_->last_wrench(b);

@@ -175,13 +175,20 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
   std::vector<std::string> h;
   std::ifstream mech = open_csv(dir / "mechanism.csv", h);
   const int cq = column(h, "jaw0_hinge.position", dir / "mechanism.csv");
-  Series jaw;
+  // The soil's opening torque about the hinge (older runs have no such column).
+  const auto soil_at = std::find(h.begin(), h.end(), "jaw0_hinge.soil");
+  const int cs = soil_at == h.end() ? -1 : static_cast<int>(soil_at - h.begin());
+  Series jaw, soil_torque;
   std::string line;
   for (std::size_t n = 2; std::getline(mech, line); ++n) {
     const auto f = split(line);
-    if (static_cast<int>(f.size()) <= cq) continue;
+    if (static_cast<int>(f.size()) <= std::max(cq, cs)) continue;
     jaw.t.push_back(number(f[0], dir / "mechanism.csv", n) + offset);
     jaw.v.push_back(number(f[static_cast<std::size_t>(cq)], dir / "mechanism.csv", n));
+    if (cs >= 0) {
+      soil_torque.t.push_back(jaw.t.back());
+      soil_torque.v.push_back(number(f[static_cast<std::size_t>(cs)], dir / "mechanism.csv", n));
+    }
   }
   const Crossing c = find_crossings(jaw.t, jaw.v, x.analysis.jaw_open_angle);
   const PeakValue widest = find_peak(jaw.t, jaw.v);
@@ -189,7 +196,28 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
               {"max_angle_deg", widest.value / kDeg},
               {"max_angle_time", widest.time},
               {"opens", c.up ? nlohmann::json(*c.up) : nlohmann::json(nullptr)},
-              {"closes", c.down ? nlohmann::json(*c.down) : nlohmann::json(nullptr)}};
+              {"closes", c.down ? nlohmann::json(*c.down) : nlohmann::json(nullptr)},
+              {"pretension", x.seeder.jaw.pretension}};
+  // The jaw opens once the soil's torque about the hinge exceeds the spring's pre-tension (plus
+  // what gravity and the wheel's turning add); its peak, taken while the jaw is shut, is the
+  // pre-tension below which this device opens its jaw: the threshold of issue 10's item 2.
+  if (!soil_torque.t.empty()) {
+    Series shut;
+    for (std::size_t k = 0; k < soil_torque.t.size(); ++k) {
+      if (c.up && soil_torque.t[k] > *c.up) break;
+      shut.t.push_back(soil_torque.t[k]);
+      shut.v.push_back(soil_torque.v[k]);
+    }
+    const PeakValue peak = find_peak(soil_torque.t, soil_torque.v);
+    const PeakValue peak_shut = shut.t.empty() ? PeakValue{} : find_peak(shut.t, shut.v);
+    const Crossing above = find_crossings(soil_torque.t, soil_torque.v, x.seeder.jaw.pretension);
+    m["jaw"]["soil_torque"] = {
+        {"max", peak.value},
+        {"time", peak.time},
+        {"max_while_shut", peak_shut.value},
+        {"time_while_shut", peak_shut.time},
+        {"exceeds_pretension", above.up ? nlohmann::json(*above.up) : nlohmann::json(nullptr)}};
+  }
   m["events"] = {{"tip_enters_soil", layout.enter_time},
                  {"tip_lowest", x.seeder.bottom_time},
                  {"tip_leaves_soil", layout.exit_time},
@@ -316,6 +344,17 @@ std::string comparison_table(const nlohmann::json& by_device) {
         return m["jaw"]["closes"].is_null() ? std::nan("") : m["jaw"]["closes"].get<double>();
       },
       none, 3);
+  row(
+      "soil opening torque on the shut jaw, max (N m)",
+      [](const nlohmann::json& m) {
+        return m["jaw"].contains("soil_torque")
+                   ? m["jaw"]["soil_torque"]["max_while_shut"].get<double>()
+                   : std::nan("");
+      },
+      none, 4);
+  row(
+      "jaw pre-tension (N m)",
+      [](const nlohmann::json& m) { return m["jaw"].value("pretension", std::nan("")); }, none, 4);
   row(
       "max jaw angle (deg)",
       [](const nlohmann::json& m) { return m["jaw"]["max_angle_deg"].get<double>(); }, none, 1);

@@ -167,6 +167,20 @@ JointState MujocoMechanism::joint_state(int j) const {
   return {engine_->data->qpos[m->jnt_qposadr[j]], engine_->data->qvel[m->jnt_dofadr[j]]};
 }
 
+double MujocoMechanism::applied_joint_force(int j) const {
+  const mjModel* m = engine_->model;
+  mjData* d = engine_->data;
+  std::vector<mjtNum> qfrc(static_cast<std::size_t>(m->nv), 0.0);
+  for (int b = 1; b < m->nbody; ++b) {
+    const mjtNum* w = d->xfrc_applied + 6 * b;
+    if (w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0 && w[3] == 0.0 && w[4] == 0.0 && w[5] == 0.0)
+      continue;
+    // xfrc_applied acts at the body's centre of mass; J^T of that point maps it onto the dofs.
+    mj_applyFT(m, d, w, w + 3, d->xipos + 3 * b, b, qfrc.data());
+  }
+  return qfrc[static_cast<std::size_t>(m->jnt_dofadr[j])];
+}
+
 double MujocoMechanism::joint_inertia(int j) const {
   const mjModel* m = engine_->model;
   return engine_->data->qM[m->dof_Madr[m->jnt_dofadr[j]]];

@@ -56,6 +56,10 @@ class MujocoMechanism {
   Vec3 body_com(int body) const;  ///< world position of the body's centre of mass
   double body_mass(int body) const;
   JointState joint_state(int joint) const;
+  /// The generalised force (N m at a hinge, N at a slide) that the body wrenches set with
+  /// set_body_wrench (the soil's, in a coupled run) exert on a joint's degree of freedom: what
+  /// the soil does to open a jaw about its hinge, free of gravity, springs and inertia.
+  double applied_joint_force(int joint) const;
   /// Diagonal of the mass matrix at a hinge or slide joint (kg m^2 or kg, armature included):
   /// for a joint whose body chain has no other moving dof, its moment of inertia.
   double joint_inertia(int joint) const;

@@ -115,6 +115,47 @@ TEST(MechanismCoupling, PretensionedJawStaysShutBelowItsPreloadAndOpensAbove) {
   EXPECT_NEAR(jaw_angle_under(1.0), 1.2, 5e-3) << "stopped at the opening limit (free: 1.6)";
 }
 
+const char* kJawOnArm = R"(<mujoco>
+  <compiler angle="radian"/>
+  <option timestep="1e-4" gravity="0 0 0"/>
+  <worldbody>
+    <body name="arm">
+      <joint name="spin" type="hinge" axis="0 1 0" stiffness="100"/>
+      <geom type="box" size="0.05 0.01 0.002" pos="0.05 0 0" mass="1"/>
+      <body name="jaw" pos="0.1 0 0">
+        <joint name="hinge" type="hinge" axis="0 1 0" stiffness="100"/>
+        <geom type="box" size="0.02 0.01 0.002" pos="0.02 0 0" mass="0.1"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+TEST(MechanismCoupling, SoilTorqueOnAJointIsTheWrenchesMomentAboutItsAxis) {
+  // 5 N down through the jaw's centre of mass (0.12, 0, 0) and 0.1 N m about y: about the jaw's
+  // hinge at x = 0.1 that is 0.02 x 5 + 0.1 = 0.2 N m, about the arm's at the origin
+  // 0.12 x 5 + 0.1 = 0.7 N m (r x F along +y); a wrench on the arm alone moves only the arm's.
+  auto sim = test::make_simulation({test::soil(), test::steel()}, {}, {}, 2e-5);
+  MujocoMechanism mbd(write_mjcf("arm.xml", kJawOnArm), {}, {});
+  const int jaw = mbd.body("jaw"), arm = mbd.body("arm");
+  MechanismCoupling coupling(*sim, std::move(mbd), {}, 1e-4);
+  const auto one_exchange = [&] {  // 5 DEM steps of 2e-5 s: one coupling interval
+    for (int s = 0; s < 5; ++s) {
+      sim->step();
+      coupling.after_step();
+    }
+  };
+  coupling.set_external_wrench(jaw, {0, 0, -5.0}, {0, 0.1, 0});
+  one_exchange();
+  const MujocoMechanism& m = coupling.mechanism();
+  EXPECT_NEAR(m.applied_joint_force(m.joint("hinge")), 0.2, 1e-4);
+  EXPECT_NEAR(m.applied_joint_force(m.joint("spin")), 0.7, 1e-4);
+  coupling.set_external_wrench(jaw, {}, {});
+  coupling.set_external_wrench(arm, {0, 0, -5.0}, {});
+  one_exchange();
+  EXPECT_NEAR(m.applied_joint_force(m.joint("hinge")), 0.0, 1e-12);
+  EXPECT_NEAR(m.applied_joint_force(m.joint("spin")), 0.25, 1e-4);
+}
+
 const char* kWheel = R"(<mujoco>
   <compiler angle="radian"/>
   <option timestep="1e-4"/>

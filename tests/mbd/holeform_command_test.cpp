@@ -78,6 +78,14 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
   EXPECT_GE(opens, first_open - 2.5e-4) << "within one coupling interval before the sample";
   EXPECT_GT(opens, enter) << "the soil opens it, so not before the punch is in the soil";
   (void)previous_time;
+  // What opened it: the soil's torque about the hinge (opening positive) rose above the
+  // 0.002 N m pre-tension while the jaw was shut, in the soil, before the jaw had turned 1 deg.
+  const nlohmann::json& soil = m["jaw"]["soil_torque"];
+  EXPECT_GT(soil["max_while_shut"].get<double>(), 0.002) << soil.dump();
+  ASSERT_FALSE(soil["exceeds_pretension"].is_null()) << soil.dump();
+  EXPECT_GT(soil["exceeds_pretension"].get<double>(), enter) << soil.dump();
+  EXPECT_LE(soil["exceeds_pretension"].get<double>(), opens) << soil.dump();
+  EXPECT_EQ(m["jaw"]["pretension"].get<double>(), 0.002);
 
   // Force: a peak while the punch is in the soil.
   const double peak_time = m["force"]["device"]["time"];
