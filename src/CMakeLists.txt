@@ -24,6 +24,8 @@ target_link_libraries(clod_engine PUBLIC OpenMP::OpenMP_CXX clod_geometry)
 add_library(clod_io STATIC
   io/scene_error.cpp
   io/yaml_reader.cpp
+  io/key_table.cpp
+  io/scene_key_tables.cpp
   io/scene_loader.cpp
   io/scene_builder.cpp
   io/scene_limits.cpp

@@ -52,11 +52,13 @@ clod_test(io_tests
   io/punch_shapes_test.cpp
   io/initial_state_test.cpp
   io/limits_command_test.cpp
+  io/scene_defaults_test.cpp
 )
 add_dependencies(io_tests clod)
 clod_test(app_tests
   app/exit_status_test.cpp
   app/exit_codes_test.cpp
+  app/docs_keys_test.cpp
 )
 target_link_libraries(app_tests PRIVATE clod_app)
 add_dependencies(app_tests clod)

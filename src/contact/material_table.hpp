@@ -16,10 +16,12 @@ struct Material {
   double youngs_modulus() const { return 2.0 * shear_modulus * (1.0 + poisson); }
 };
 
-/// What the user states about a material pair.
+/// What the user states about a material pair. These are the defaults of a scene's
+/// `interactions:` entry (io/scene_key_tables reads them from here), except restitution, which a
+/// scene must give.
 struct Interaction {
   double restitution = 0.5;       ///< coefficient of restitution e (-)
-  double static_friction = 0.5;   ///< mu_s (-)
+  double static_friction = 0.0;   ///< mu_s (-); frictionless unless given, as scenes always had
   double rolling_friction = 0.0;  ///< mu_r (-)
   double rolling_damping = 0.3;   ///< EPSD damping ratio (-)
   double surface_energy = 0.0;    ///< JKR gamma (J/m^2); 0 = no cohesion
@@ -33,6 +35,8 @@ struct Interaction {
   std::optional<FrictionLoad> rolling_load;
   bool gap_friction = true;    ///< friction and rolling resistance in the cohesive gap (delta < 0)
   bool rolling_stick = false;  ///< `edem` rolling torque that stops a spin but never reverses it
+
+  bool operator==(const Interaction&) const = default;
 };
 
 /// Effective moduli of two materials:

@@ -42,14 +42,16 @@ enum class FrictionLoad : std::uint8_t {
   kNet,
 };
 
-/// Everything the contact law needs about a material pair. SI units throughout.
+/// Everything the contact law needs about a material pair. SI units throughout. Derived:
+/// make_pair_params sets every field from the materials and the Interaction, whose defaults are
+/// the user's; the zeros here are only the state before it.
 struct PairParams {
   double e_star = 0.0;    ///< effective Young's modulus E* (Pa)
   double g_star = 0.0;    ///< effective shear modulus G* (Pa)
   double beta = 0.0;      ///< damping ratio from restitution, ln e / sqrt(ln^2 e + pi^2) (<= 0)
   double friction = 0.0;  ///< static (sliding) friction coefficient mu_s
   double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
-  double rolling_damping = 0.3;   ///< EPSD viscous damping ratio eta_r (Ai et al. 2011)
+  double rolling_damping = 0.0;   ///< EPSD viscous damping ratio eta_r (Ai et al. 2011)
   double surface_energy = 0.0;    ///< JKR surface energy gamma (J/m^2)
   RollingModel rolling = RollingModel::kConstantTorqueEdem;
   CohesionModel cohesion = CohesionModel::kNone;

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 
+#include "io/scene_key_tables.hpp"
+
 namespace clod {
 
 MechanismSpec parse_mechanism(const YamlReader& r, const std::string& scene_dir,
                               const std::vector<MeshSpec>& meshes) {
-  r.allow_only({"mjcf", "coupling_interval", "bodies", "drives"});
+  r.allow_only(key_names(mechanism_keys()));
   MechanismSpec spec;
   spec.where = r.file() + ":" + std::to_string(r.line()) + ": mechanism";
   const std::filesystem::path mjcf(r.text("mjcf"));
@@ -16,7 +18,7 @@ MechanismSpec parse_mechanism(const YamlReader& r, const std::string& scene_dir,
   if (!std::filesystem::exists(spec.mjcf_path)) {
     r.fail("mjcf", "no file " + spec.mjcf_path + " (paths are relative to the scene file)");
   }
-  spec.coupling_interval = r.non_negative("coupling_interval", 0.0);
+  read_keys(r, mechanism_keys(), spec);
 
   const YamlReader bodies = r.child("bodies");
   bodies.expect_map();
@@ -46,8 +48,10 @@ MechanismSpec parse_mechanism(const YamlReader& r, const std::string& scene_dir,
     drives.expect_sequence();
     for (std::size_t k = 0; k < drives.size(); ++k) {
       const YamlReader d = drives.at(k);
-      d.allow_only({"joint", "rate", "start_time"});
-      spec.drives.push_back({d.text("joint"), d.number("rate"), d.non_negative("start_time", 0.0)});
+      d.allow_only(key_names(drive_keys()));
+      JointDriveSpec drive;
+      read_keys(d, drive_keys(), drive);
+      spec.drives.push_back(drive);
     }
   }
   return spec;

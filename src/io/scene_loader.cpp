@@ -9,6 +9,7 @@
 
 #include "io/mechanism_loader.hpp"
 #include "io/scene_error.hpp"
+#include "io/scene_key_tables.hpp"
 #include "io/scene_spec.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -85,37 +86,10 @@ void apply_override(YAML::Node root, const std::string& assignment, const std::s
   }
 }
 
-RollingModel parse_rolling(const YamlReader& r) {
-  const std::string s = r.text("rolling_model", "edem");
-  if (s == "edem" || s == "constant_torque") return RollingModel::kConstantTorqueEdem;
-  if (s == "relative" || s == "cdt") return RollingModel::kConstantTorqueRelative;
-  if (s == "epsd") return RollingModel::kEpsd;
-  if (s == "none") return RollingModel::kNone;
-  r.fail("rolling_model", "unknown model '" + s + "'; use edem, relative, epsd or none");
-}
-
-CohesionModel parse_cohesion(const YamlReader& r) {
-  const std::string s = r.text("cohesion", "jkr");
-  if (s == "jkr") return CohesionModel::kJkr;
-  if (s == "jkr_hysteretic") return CohesionModel::kJkrHysteretic;
-  if (s == "none") return CohesionModel::kNone;
-  r.fail("cohesion", "unknown model '" + s + "'; use jkr, jkr_hysteretic or none");
-}
-
-std::optional<FrictionLoad> parse_load(const YamlReader& r, const char* key) {
-  if (!r.has(key)) return std::nullopt;
-  const std::string s = r.text(key, "");
-  if (s == "edem") return FrictionLoad::kEdem;
-  if (s == "lammps") return FrictionLoad::kLammps;
-  if (s == "net") return FrictionLoad::kNet;
-  r.fail(key, "unknown load '" + s +
-                  "'; use edem (4 E* a^3 / (3 R*)), lammps (|F + 6 pi gamma R*|) or net (|F|)");
-}
-
 // simulation.stop.clog: the region is a mesh's bounding box (the mesh name is checked once the
 // meshes are read) or an explicit box.
 ClogSpec parse_clog(const YamlReader& r) {
-  r.allow_only({"mesh", "box", "window", "residue", "min_discharge"});
+  r.allow_only(key_names(clog_keys()));
   ClogSpec c;
   c.where = where(r);
   if (r.has("mesh") == r.has("box")) {
@@ -132,10 +106,8 @@ ClogSpec parse_clog(const YamlReader& r) {
       if (!(c.box_max[a] > c.box_min[a])) box.fail("max", "each component must exceed min's");
     }
   }
-  c.window = r.positive("window", c.window);
-  c.residue = r.non_negative("residue", c.residue);
+  read_keys(r, clog_keys(), c);
   if (c.residue >= 1.0) r.fail("residue", "is a fraction of the particle mass, below 1");
-  c.min_discharge = r.positive("min_discharge", c.min_discharge);
   if (c.min_discharge >= 1.0) {
     r.fail("min_discharge", "is a fraction of the mass in the region, below 1");
   }
@@ -155,54 +127,36 @@ void check_clog_mesh(const SceneSpec& scene) {
                    "); name a mesh of meshes: or give box: {min, max}");
 }
 
+StopSpec parse_stop(const YamlReader& stop) {
+  stop.allow_only(key_names(stop_keys()));
+  StopSpec spec;
+  read_keys(stop, stop_keys(), spec);
+  if (stop.has("clog")) spec.clog = parse_clog(stop.child("clog"));
+  if (spec.kinetic_energy <= 0.0 && spec.kinetic_energy_per_particle <= 0.0 && !spec.clog) {
+    stop.fail(
+        "give kinetic_energy (J, total), kinetic_energy_per_particle (J) or clog: {mesh: "
+        "NAME}");
+  }
+  return spec;
+}
+
 SimulationSpec parse_simulation(const YamlReader& r) {
-  r.allow_only({"time_step", "rayleigh_fraction", "allow_large_time_step", "end_time", "gravity",
-                "seed", "skin", "sort_every", "stop", "initial_overlap", "relax_overlaps",
-                "max_step_motion", "max_energy_gain"});
+  r.allow_only(key_names(simulation_keys()));
   SimulationSpec s;
   if (r.has("time_step") && r.text("time_step") != "auto") s.time_step = r.positive("time_step");
-  s.rayleigh_fraction = r.positive("rayleigh_fraction", s.rayleigh_fraction);
-  s.allow_large_time_step = r.boolean("allow_large_time_step", false);
-  s.end_time = r.positive("end_time");
-  s.gravity = r.vec3("gravity", s.gravity);
-  const long long seed = r.integer("seed", 1);
-  if (seed < 0) r.fail("seed", "must not be negative");
-  s.seed = static_cast<std::uint64_t>(seed);
-  s.skin = r.non_negative("skin", 0.0);
-  s.sort_every = static_cast<int>(r.integer("sort_every", 20, 1, 1000000));
-  if (r.has("stop")) {
-    const YamlReader stop = r.child("stop");
-    stop.allow_only({"kinetic_energy", "kinetic_energy_per_particle", "after", "check_interval",
-                     "clog", "creep_speed"});
-    StopSpec spec;
-    spec.kinetic_energy = stop.non_negative("kinetic_energy", 0.0);
-    spec.kinetic_energy_per_particle = stop.non_negative("kinetic_energy_per_particle", 0.0);
-    if (stop.has("clog")) spec.clog = parse_clog(stop.child("clog"));
-    if (spec.kinetic_energy <= 0.0 && spec.kinetic_energy_per_particle <= 0.0 && !spec.clog) {
-      stop.fail(
-          "give kinetic_energy (J, total), kinetic_energy_per_particle (J) or clog: {mesh: "
-          "NAME}");
-    }
-    spec.after = stop.non_negative("after", 0.0);
-    spec.check_interval = stop.non_negative("check_interval", 0.0);
-    spec.creep_speed = stop.non_negative("creep_speed", 0.0);
-    s.stop = spec;
-  }
-  s.initial_overlap = r.positive("initial_overlap", s.initial_overlap);
+  read_keys(r, simulation_keys(), s);
+  if (r.has("stop")) s.stop = parse_stop(r.child("stop"));
   if (s.initial_overlap > 1.0) {
     r.fail("initial_overlap",
            "is a fraction of the smaller radius, at most 1 (deeper overlaps: relax_overlaps)");
   }
   if (r.has("relax_overlaps")) {
     const YamlReader relax = r.child("relax_overlaps");
-    relax.allow_only({"time", "max_speed"});
+    relax.allow_only(key_names(relax_keys()));
     RelaxSpec spec;
-    spec.time = relax.positive("time");
-    spec.max_speed = relax.positive("max_speed", spec.max_speed);
+    read_keys(relax, relax_keys(), spec);
     s.relax_overlaps = spec;
   }
-  s.max_step_motion = r.non_negative("max_step_motion", s.max_step_motion);
-  s.max_energy_gain = r.non_negative("max_energy_gain", s.max_energy_gain);
   if (s.max_energy_gain > 0.0 && s.max_energy_gain < 1.0) {
     r.fail("max_energy_gain",
            "must be at least 1 (the kinetic energy may always reach the energy put in), or 0 to "
@@ -212,22 +166,12 @@ SimulationSpec parse_simulation(const YamlReader& r) {
 }
 
 Domain parse_domain(const YamlReader& r) {
-  r.allow_only({"min", "max", "periodic"});
+  r.allow_only(key_names(domain_keys()));
   Domain d;
   d.bounded = true;
-  d.min = r.vec3("min");
-  d.max = r.vec3("max");
+  read_keys(r, domain_keys(), d);
   for (int a = 0; a < 3; ++a) {
     if (!(d.max[a] > d.min[a])) r.fail("max", "each component must exceed the one of domain.min");
-  }
-  if (r.has("periodic")) {
-    const YamlReader p = r.child("periodic");
-    if (!p.is_sequence() || p.size() != 3) p.fail("expected three booleans [x, y, z]");
-    for (std::size_t a = 0; a < 3; ++a) {
-      bool v;
-      if (!YAML::convert<bool>::decode(p.node()[a], v)) p.at(a).fail("expected true or false");
-      d.periodic[a] = v;
-    }
   }
   return d;
 }
@@ -244,7 +188,7 @@ SizeDistribution parse_size(const YamlReader& parent) {
   const std::string kind = r.text("distribution");
   if (kind == "sieve") {
     s.kind = SizeDistribution::Kind::kSieve;
-    const std::string basis = r.text("basis", "mass");
+    const std::string basis = r.text("basis", s.sieve_by_mass ? "mass" : "number");
     if (basis != "mass" && basis != "number") r.fail("basis", "use mass or number");
     s.sieve_by_mass = basis == "mass";
     const YamlReader classes = r.child("classes");
@@ -256,7 +200,7 @@ SizeDistribution parse_size(const YamlReader& parent) {
       SizeDistribution::SieveClass sc;
       sc.min = 0.5 * c.positive("min_diameter");
       sc.max = 0.5 * c.positive("max_diameter");
-      sc.fraction = c.non_negative("fraction", 0.0);
+      sc.fraction = c.non_negative("fraction", sc.fraction);
       if (sc.max < sc.min) c.fail("max_diameter", "must not be below min_diameter");
       total += sc.fraction;
       s.sieve.push_back(sc);
@@ -278,7 +222,7 @@ SizeDistribution parse_size(const YamlReader& parent) {
     s.kind =
         kind == "normal" ? SizeDistribution::Kind::kNormal : SizeDistribution::Kind::kLogNormal;
     s.mean = r.positive("mean");
-    s.std = r.non_negative("std", 0.0);
+    s.std = r.non_negative("std", s.std);
     s.min = r.positive("min", s.mean * 0.5);
     s.max = r.positive("max", s.mean * 1.5);
   } else {
@@ -293,16 +237,16 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
   ParticleSourceSpec p;
   p.where = where(r);
   if (r.has("csv")) {
-    r.allow_only({"csv", "material", "tag"});
+    r.allow_only(key_names(particle_csv_keys()));
     p.kind = ParticleSourceSpec::Kind::kCsv;
     const std::filesystem::path csv = r.text("csv");
     p.csv_path =
         csv.is_absolute() ? csv.string() : (std::filesystem::path(scene_dir) / csv).string();
-    p.material = r.text("material", "");
-    p.tag = static_cast<int>(r.integer("tag", -1));
+    p.tag = ParticleSourceSpec::kTagFromFile;
+    read_keys(r, particle_csv_keys(), p);
     if (!std::filesystem::exists(p.csv_path)) r.fail("csv", "file not found: " + p.csv_path);
   } else if (r.has("box")) {
-    r.allow_only({"box", "count", "material", "radius", "velocity", "tag", "seed"});
+    r.allow_only(key_names(particle_box_keys()));
     p.kind = ParticleSourceSpec::Kind::kBox;
     const YamlReader box = r.child("box");
     box.allow_only({"min", "max"});
@@ -314,10 +258,8 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
     const long long count = r.integer("count", -1);
     if (count <= 0) r.fail("count", "a positive particle count is required");
     p.count = static_cast<std::size_t>(count);
-    p.material = r.text("material");
+    read_keys(r, particle_box_keys(), p);
     p.size = parse_size(r);
-    p.velocity = r.vec3("velocity", {});
-    p.tag = static_cast<int>(r.integer("tag", 0));
     if (r.has("seed")) p.seed = static_cast<std::uint64_t>(r.integer("seed", 1));
     const double r_max = p.size.max_radius();
     for (int a = 0; a < 3; ++a) {
@@ -327,21 +269,15 @@ ParticleSourceSpec parse_particle_source(const YamlReader& r, const std::string&
       }
     }
   } else {
-    r.allow_only({"material", "radius", "position", "velocity", "angular_velocity", "tag"});
+    r.allow_only(key_names(single_particle_keys()));
     p.kind = ParticleSourceSpec::Kind::kSingle;
-    p.material = r.text("material");
-    p.radius = r.positive("radius");
-    p.position = r.vec3("position");
-    p.velocity = r.vec3("velocity", {});
-    p.angular_velocity = r.vec3("angular_velocity", {});
-    p.tag = static_cast<int>(r.integer("tag", 0));
+    read_keys(r, single_particle_keys(), p);
   }
   return p;
 }
 
 FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint64_t scene_seed) {
-  r.allow_only({"name", "region", "material", "radius", "count", "mass", "rate", "start_time",
-                "velocity", "tag", "seed"});
+  r.allow_only(key_names(factory_keys()));
   FactorySceneSpec f;
   f.where = where(r);
   FactorySpec& s = f.spec;
@@ -360,7 +296,7 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
     const YamlReader rect = region.child("rectangle");
     rect.allow_only({"min", "max", "z"});
     s.region = FactorySpec::Region::kRectangle;
-    const Vec3 lo = rect.vec3("min", {}), hi = rect.vec3("max", {});
+    const Vec3 lo = rect.vec3("min"), hi = rect.vec3("max");
     const double z = rect.number("z");
     s.min = {lo.x, lo.y, z};
     s.max = {hi.x, hi.y, z};
@@ -391,14 +327,10 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
       }
     }
   }
-  const long long count = r.integer("count", 0);
-  s.mass = r.non_negative("mass", 0.0);
+  const long long count = r.integer("count", static_cast<long long>(s.count));
+  read_keys(r, factory_keys(), s);
   if ((count > 0) == (s.mass > 0.0)) r.fail("give either count (particles) or mass (kg)");
   s.count = static_cast<std::size_t>(std::max(0LL, count));
-  s.rate = r.non_negative("rate", 0.0);
-  s.start_time = r.non_negative("start_time", 0.0);
-  s.velocity = r.vec3("velocity", {});
-  s.tag = static_cast<int>(r.integer("tag", 0));
   s.seed = static_cast<std::uint64_t>(
       r.integer("seed", static_cast<long long>(scene_seed * 7919ULL + index)));
   return f;
@@ -407,34 +339,29 @@ FactorySceneSpec parse_factory(const YamlReader& r, std::size_t index, std::uint
 PrescribedMotion parse_motion(const YamlReader& r, const std::string& scene_dir) {
   PrescribedMotion m;
   const std::string type = r.text("type");
-  m.start_time = r.non_negative("start_time", 0.0);
-  m.stop_time = r.non_negative("stop_time", 1e300);
   if (type == "translation") {
-    r.allow_only({"type", "velocity", "start_time", "stop_time"});
+    r.allow_only(key_names(translation_keys()));
     m.kind = PrescribedMotion::Kind::kTranslation;
-    m.velocity = r.vec3("velocity");
+    read_keys(r, translation_keys(), m);
   } else if (type == "rotation") {
-    r.allow_only(
-        {"type", "axis", "pivot", "angular_speed", "rpm", "velocity", "start_time", "stop_time"});
+    r.allow_only(key_names(rotation_keys()));
     m.kind = r.has("velocity") ? PrescribedMotion::Kind::kTranslationRotation
                                : PrescribedMotion::Kind::kRotation;
     m.axis = normalized_or_zero(r.vec3("axis"));
     if (norm(m.axis) == 0.0) r.fail("axis", "must not be the zero vector");
-    m.pivot = r.vec3("pivot", {});
-    m.velocity = r.vec3("velocity", {});
+    read_keys(r, rotation_keys(), m);
     if (r.has("rpm")) {
       m.angular_speed = r.number("rpm") * 2.0 * M_PI / 60.0;
     } else {
       m.angular_speed = r.number("angular_speed");
     }
   } else if (type == "rolling") {
-    r.allow_only({"type", "velocity", "axle", "hub", "radius", "slip", "start_time", "stop_time"});
-    const Vec3 axle = r.vec3("axle", {0, 1, 0});
-    if (norm(axle) == 0.0) r.fail("axle", "must not be the zero vector");
-    const double stop = m.stop_time;
-    m = rolling_wheel(r.vec3("velocity"), axle, r.vec3("hub"), r.positive("radius"),
-                      r.number("slip", 0.0), m.start_time);
-    m.stop_time = stop;
+    r.allow_only(key_names(rolling_keys()));
+    RollingWheelSpec w;
+    read_keys(r, rolling_keys(), w);
+    if (norm(w.axle) == 0.0) r.fail("axle", "must not be the zero vector");
+    m = rolling_wheel(w.velocity, w.axle, w.hub, w.radius, w.slip, w.start_time);
+    m.stop_time = w.stop_time;
   } else if (type == "table") {
     r.allow_only({"type", "rows", "csv"});
     m.kind = PrescribedMotion::Kind::kTable;
@@ -500,8 +427,7 @@ PrescribedMotion parse_motion(const YamlReader& r, const std::string& scene_dir)
 }
 
 MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& scene_dir) {
-  r.allow_only({"name", "stl", "scale", "shape", "material", "translate", "rotate",
-                "reference_point", "check", "motion"});
+  r.allow_only(key_names(mesh_keys()));
   MeshSpec m;
   m.where = where(r);
   m.name = r.text("name", "mesh" + std::to_string(index));
@@ -511,7 +437,6 @@ MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& s
     m.stl_path =
         stl.is_absolute() ? stl.string() : (std::filesystem::path(scene_dir) / stl).string();
     if (!std::filesystem::exists(m.stl_path)) r.fail("stl", "file not found: " + m.stl_path);
-    m.scale = r.positive("scale", 1.0);
   } else {
     const YamlReader shape = r.child("shape");
     shape.expect_map();
@@ -528,20 +453,13 @@ MeshSpec parse_mesh(const YamlReader& r, std::size_t index, const std::string& s
       }
     }
   }
-  m.material = r.text("material");
-  m.translate = r.vec3("translate", {});
+  read_keys(r, mesh_keys(), m);
   if (r.has("rotate")) {
     const YamlReader rot = r.child("rotate");
-    rot.allow_only({"axis", "angle_deg", "about"});
+    rot.allow_only(key_names(rotate_keys()));
     m.rotate_axis = normalized_or_zero(rot.vec3("axis"));
     if (norm(m.rotate_axis) == 0.0) rot.fail("axis", "must not be the zero vector");
-    m.rotate_angle = rot.number("angle_deg") * M_PI / 180.0;
-    m.rotate_about = rot.vec3("about", {});
-  }
-  m.reference_point = r.vec3("reference_point", {});
-  m.check = r.text("check", "auto");
-  if (m.check != "auto" && m.check != "closed" && m.check != "surface" && m.check != "none") {
-    r.fail("check", "use closed, surface, none or auto");
+    read_keys(rot, rotate_keys(), m);
   }
   if (r.has("motion")) m.motion = parse_motion(r.child("motion"), scene_dir);
   return m;
@@ -610,9 +528,10 @@ SceneSpec read_scene(const std::string& text, const std::string& file,
   const YamlReader materials = top.child("materials");
   materials.expect_map();
   for (const auto& [name, m] : materials.entries()) {
-    m.allow_only({"density", "shear_modulus", "poisson"});
-    Material material{name, m.positive("density"), m.positive("shear_modulus"),
-                      m.number("poisson")};
+    m.allow_only(key_names(material_keys()));
+    Material material;
+    material.name = name;
+    read_keys(m, material_keys(), material);
     if (material.poisson <= -1.0 || material.poisson >= 0.5) {
       m.fail("poisson", "must lie in (-1, 0.5)");
     }
@@ -624,28 +543,15 @@ SceneSpec read_scene(const std::string& text, const std::string& file,
   interactions.expect_sequence();
   for (std::size_t k = 0; k < interactions.size(); ++k) {
     const YamlReader r = interactions.at(k);
-    r.allow_only({"materials", "restitution", "static_friction", "rolling_friction",
-                  "surface_energy", "rolling_model", "rolling_damping", "cohesion", "friction_load",
-                  "rolling_load", "gap_friction", "rolling_stick"});
+    r.allow_only(key_names(interaction_keys()));
     InteractionSpec spec;
     spec.line = r.line();
     const YamlReader names = r.child("materials");
     if (!names.is_sequence() || names.size() != 2) names.fail("expected two material names [a, b]");
     spec.material_a = names.at(0).as_text();
     spec.material_b = names.at(1).as_text();
-    Interaction& v = spec.values;
-    v.restitution = r.positive("restitution");
-    if (v.restitution > 1.0) r.fail("restitution", "must lie in (0, 1]");
-    v.static_friction = r.non_negative("static_friction", 0.0);
-    v.rolling_friction = r.non_negative("rolling_friction", 0.0);
-    v.surface_energy = r.non_negative("surface_energy", 0.0);
-    v.rolling = parse_rolling(r);
-    v.rolling_damping = r.non_negative("rolling_damping", v.rolling_damping);
-    v.cohesion = parse_cohesion(r);
-    v.friction_load = parse_load(r, "friction_load");
-    v.rolling_load = parse_load(r, "rolling_load");
-    v.gap_friction = r.boolean("gap_friction", true);
-    v.rolling_stick = r.boolean("rolling_stick", v.rolling_stick);
+    read_keys(r, interaction_keys(), spec.values);
+    if (spec.values.restitution > 1.0) r.fail("restitution", "must lie in (0, 1]");
     scene.interactions.push_back(spec);
   }
 
@@ -688,18 +594,13 @@ SceneSpec read_scene(const std::string& text, const std::string& file,
 
   if (top.has("output")) {
     const YamlReader out = top.child("output");
-    out.allow_only({"interval", "particles_csv", "vtk", "checkpoint_interval", "forces_csv",
-                    "section", "forces_interval"});
-    scene.output.forces_interval = out.non_negative("forces_interval", 0.0);
-    scene.output.interval = out.non_negative("interval", 0.0);
-    scene.output.particles_csv = out.boolean("particles_csv", true);
-    scene.output.vtk = out.boolean("vtk", false);
-    scene.output.checkpoint_interval = out.non_negative("checkpoint_interval", 0.0);
-    scene.output.forces_csv = out.boolean("forces_csv", true);
+    out.allow_only(key_names(output_keys()));
+    read_keys(out, output_keys(), scene.output);
     if (out.has("section")) {
       const YamlReader sec = out.child("section");
-      sec.allow_only({"min", "max", "interval"});
-      SectionSpec section{sec.vec3("min"), sec.vec3("max"), sec.positive("interval")};
+      sec.allow_only(key_names(section_keys()));
+      SectionSpec section;
+      read_keys(sec, section_keys(), section);
       for (int a = 0; a < 3; ++a) {
         if (!(section.max[a] > section.min[a])) sec.fail("max", "each component must exceed min's");
       }

@@ -1,6 +1,8 @@
 #pragma once
-// SceneSpec: a scene file turned into plain, validated structs in SI units. Every default lives
-// here, with its unit; docs/scene.md documents the same keys.
+// SceneSpec: a scene file turned into plain, validated structs in SI units. Every default of a
+// scene key lives in the struct that owns it (here, or the engine's Interaction, FactorySpec,
+// SimulationSettings, ...), with its unit; io/scene_key_tables maps the keys onto the members,
+// and a test checks that docs/scene.md gives the same keys and defaults.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@
 #include "neighbor/domain.hpp"
 #include "particles/factory.hpp"
 #include "particles/size_distribution.hpp"
+#include "solver/simulation_settings.hpp"
 
 namespace clod {
 
@@ -27,6 +30,8 @@ struct ClogSpec {
   double residue = 0.02;        ///< fraction of the particle mass that may stay (on the walls)
   double min_discharge = 0.05;  ///< fraction of the region's mass a discharging funnel loses
   std::string where;            ///< "file:line: simulation.stop.clog" for later errors
+
+  bool operator==(const ClogSpec&) const = default;
 };
 
 /// Ends a run before end_time once everything has settled: all factories done, t >= after,
@@ -40,6 +45,8 @@ struct StopSpec {
   /// m/s; > 0: settled also needs the median particle displacement between two checks, over
   /// the time between them, below this speed (a creeping pile has little kinetic energy)
   double creep_speed = 0.0;
+
+  bool operator==(const StopSpec&) const = default;
 };
 
 /// Accepts initial overlaps deeper than simulation.initial_overlap and pushes them apart
@@ -48,24 +55,32 @@ struct StopSpec {
 struct RelaxSpec {
   double time = 0.0;       ///< s
   double max_speed = 0.1;  ///< m/s
+
+  bool operator==(const RelaxSpec&) const = default;
 };
 
+/// `simulation:`. What the engine has a setting for takes the engine's default (one source).
 struct SimulationSpec {
-  std::optional<double> time_step;     ///< s; empty = auto (rayleigh_fraction x T_R)
-  double rayleigh_fraction = 0.2;      ///< used by auto
-  bool allow_large_time_step = false;  ///< accept time_step > 0.4 T_R
-  double end_time = 0.0;               ///< s
-  Vec3 gravity{0.0, 0.0, -9.81};       ///< m/s^2
-  std::uint64_t seed = 1;              ///< random generators (particle boxes)
-  double skin = 0.0;                   ///< m; 0 = 20 % of the smallest radius
-  int sort_every = 20;                 ///< spatial sort every this many neighbour rebuilds
-  std::optional<StopSpec> stop;        ///< settle criterion; empty = run to end_time
+  std::optional<double> time_step;                   ///< s; empty = auto (rayleigh_fraction x T_R)
+  double rayleigh_fraction = 0.2;                    ///< (-) used by auto
+  bool allow_large_time_step = false;                ///< accept time_step > 0.4 T_R
+  double end_time = 0.0;                             ///< s (a scene must give it)
+  Vec3 gravity = SimulationSettings{}.gravity;       ///< m/s^2
+  std::uint64_t seed = 1;                            ///< random generators (particle boxes)
+  double skin = SimulationSettings{}.skin;           ///< m; 0 = adaptive
+  int sort_every = SimulationSettings{}.sort_every;  ///< spatial sort every this many rebuilds
+  std::optional<StopSpec> stop;                      ///< settle criterion; empty = run to end_time
   /// Deepest initial overlap accepted, as a fraction of the smaller radius (particle-particle)
   /// or of the particle's radius (wall, mesh). A settled soil bed has up to ~8 %.
   double initial_overlap = 0.2;
   std::optional<RelaxSpec> relax_overlaps;  ///< empty = deeper overlaps are refused
-  double max_step_motion = 0.5;   ///< fraction of its radius a particle may move in a step; 0 = off
-  double max_energy_gain = 10.0;  ///< kinetic energy / energy put in that stops a run; 0 = off
+  /// (-) fraction of its radius a particle may move in a step; 0 = off
+  double max_step_motion = SimulationSettings{}.max_step_motion;
+  /// (-) kinetic energy / energy put in that stops a run; 0 = off. On in scenes, unlike the
+  /// engine's setting (0): a scene's particles get no velocity the energy budget cannot see.
+  double max_energy_gain = 10.0;
+
+  bool operator==(const SimulationSpec&) const = default;
 };
 
 struct InteractionSpec {
@@ -84,21 +99,34 @@ struct WallSpec {
 };
 
 struct ParticleSourceSpec {
+  /// A CSV source's tag without `tag:`: each row keeps the file's own.
+  static constexpr int kTagFromFile = -1;
   enum class Kind { kSingle, kCsv, kBox };
   Kind kind = Kind::kSingle;
   std::string material;  ///< material name (kSingle, kBox; kCsv: optional override)
   std::string where;     ///< "file:line: particles[k]" for later errors
   // kSingle
-  Vec3 position, velocity, angular_velocity;
-  double radius = 0.0;
-  int tag = 0;
+  Vec3 position, velocity, angular_velocity;  ///< m, m/s, rad/s
+  double radius = 0.0;                        ///< m
+  int tag = 0;                                ///< (-) kCsv: kTagFromFile or an override
   // kCsv
   std::string csv_path;  ///< resolved against the scene file's folder
   // kBox
   Vec3 box_min, box_max;
   std::size_t count = 0;
   SizeDistribution size;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::uint64_t> seed;  ///< empty: derived from simulation.seed
+};
+
+/// `motion: {type: rolling, ...}` as a scene gives it; rolling_wheel() makes the motion.
+struct RollingWheelSpec {
+  Vec3 velocity;                                      ///< m/s of the axle
+  Vec3 axle{0, 1, 0};                                 ///< the wheel's axis (any length but zero)
+  Vec3 hub;                                           ///< m, a point of the axle at start_time
+  double radius = 0.0;                                ///< m, hub to rim
+  double slip = 0.0;                                  ///< (-) omega = (1 + slip) |v| / radius
+  double start_time = PrescribedMotion{}.start_time;  ///< s
+  double stop_time = PrescribedMotion{}.stop_time;    ///< s
 };
 
 /// A tool: where its triangles come from, how it is placed, and how it moves.
@@ -131,6 +159,8 @@ struct FactorySceneSpec {
 struct SectionSpec {
   Vec3 min, max;          ///< m
   double interval = 0.0;  ///< s between frames (> 0)
+
+  bool operator==(const SectionSpec&) const = default;
 };
 
 struct OutputSpec {
@@ -141,6 +171,8 @@ struct OutputSpec {
   bool forces_csv = true;            ///< DIR/forces.csv: wrench on every mesh at every frame
   std::optional<SectionSpec> section;
   double forces_interval = 0.0;  ///< s between forces.csv rows; 0 = at every frame
+
+  bool operator==(const OutputSpec&) const = default;
 };
 
 /// A joint of the mechanism moved at a prescribed rate from start_time on.

@@ -81,20 +81,22 @@ void YamlReader::expect_sequence() const {
 }
 
 void YamlReader::allow_only(std::initializer_list<const char*> allowed) const {
+  allow_only(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::allow_only(const std::vector<std::string>& allowed) const {
   expect_map();
   std::vector<std::string> seen;
   for (const auto& entry : node_) {
     const std::string key = unique_key(entry.first, seen);
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (known) continue;
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string message = "unknown key";
     const std::string suggestion = closest_word(key, allowed);
     if (!suggestion.empty()) {
       message += "; did you mean '" + suggestion + "'?";
     } else {
       message += "; allowed here:";
-      for (const char* a : allowed) message += std::string(" ") + a;
+      for (const std::string& a : allowed) message += " " + a;
     }
     const YAML::Mark mark = entry.first.Mark();
     throw InputError(file_, mark.line >= 0 ? mark.line + 1 : line(), key_path(key.c_str()),

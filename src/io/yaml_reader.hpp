@@ -38,6 +38,7 @@ class YamlReader {
 
   /// Rejects keys not in `allowed`, suggesting the closest allowed key.
   void allow_only(std::initializer_list<const char*> allowed) const;
+  void allow_only(const std::vector<std::string>& allowed) const;
   void expect_map() const;
   void expect_sequence() const;
 

@@ -74,6 +74,7 @@ TEST(ParticleFactory, CountAtOnceInABox) {
 TEST(ParticleFactory, FullRegionStallsAndTheSimulationSaysSo) {
   Interaction in;
   in.restitution = 0.5;
+  in.static_friction = 0.5;  // Interaction{}'s until it took the scenes' default, 0
   auto sim =
       test::make_simulation({test::soil()}, in, {}, 5e-5, {0, 0, 0});  // no gravity: never clears
   FactorySpec spec = disc_pour();
