@@ -53,6 +53,7 @@ add_subdirectory(mbd)
 add_library(clod_holeform STATIC
   holeform/seeder.cpp
   holeform/experiment.cpp
+  holeform/experiment_keys.cpp
   holeform/devices.cpp
   holeform/bed_scene.cpp
   holeform/pass_scene.cpp

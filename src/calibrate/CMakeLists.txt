@@ -12,6 +12,7 @@ endif()
 add_library(clod_calibrate STATIC
   batch.cpp
   config.cpp
+  config_keys.cpp
   figures.cpp
   html.cpp
   mpi_context.cpp

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "calibrate/config_keys.hpp"
 #include "calibrate/scene_keys.hpp"
 #include "doe/design.hpp"
 #include "doe/plackett_burman.hpp"
@@ -40,14 +41,14 @@ bool is_name(const std::string& s) {
 }
 
 Factor parse_factor(const YamlReader& r, const YAML::Node& scene, const std::string& scene_file) {
-  r.allow_only({"name", "description", "keys", "key", "low", "high", "fixed"});
+  r.allow_only(key_names(factor_keys()));
   Factor f;
-  f.name = r.text("name");
+  read_keys(r, factor_keys(), f);
   if (!is_name(f.name)) {
     r.fail("name",
            "'" + f.name + "' is not a design column name; use letters, digits and _, e.g. X1");
   }
-  f.description = r.text("description", f.name);
+  if (!r.has("description")) f.description = f.name;
   if (r.has("keys") == r.has("key")) {
     r.fail(
         "give the scene entries the factor sets as keys: [path, ...] (or key: path), e.g. "
@@ -65,14 +66,12 @@ Factor parse_factor(const YamlReader& r, const YAML::Node& scene, const std::str
                 "left at its default there)");
     }
   }
-  f.low = r.number("low");
-  f.high = r.number("high");
   if (!(f.low < f.high)) {
     r.fail("high", "must exceed low (" + format_value(f.low) +
                        "); give the level at coded -1 as "
                        "low and the one at +1 as high");
   }
-  f.fixed = r.number("fixed", f.mid());
+  if (!r.has("fixed")) f.fixed = f.mid();
   return f;
 }
 
@@ -93,12 +92,8 @@ void check_values_accepted(const YamlReader& r, const Factor& f, const Calibrati
 }
 
 void parse_screening(const YamlReader& r, CalibrationConfig& c) {
-  r.allow_only({"design", "runs", "alpha"});
-  const std::string design = r.text("design", "plackett-burman");
-  if (design != "plackett-burman" && design != "pb") {
-    r.fail("design", "'" + design + "': the screening design is plackett-burman (pb)");
-  }
-  c.screening.runs = static_cast<int>(r.integer("runs", 12, 1, 1000));
+  r.allow_only(key_names(screening_keys()));
+  read_keys(r, screening_keys(), c.screening);
   bool known = false;
   for (const int n : doe::plackett_burman_sizes()) known = known || n == c.screening.runs;
   if (!known) r.fail("runs", "Plackett-Burman designs have 8, 12, 16, 20 or 24 runs");
@@ -109,15 +104,13 @@ void parse_screening(const YamlReader& r, CalibrationConfig& c) {
                        " factors leave no dummy column for the error estimate; use more runs (the "
                        "study: 7 factors in 12 runs, 4 dummies)");
   }
-  c.screening.alpha = r.positive("alpha", c.screening.alpha);
   if (c.screening.alpha >= 1.0) r.fail("alpha", "is a significance level, e.g. 0.05");
 }
 
 void parse_selection(const YamlReader& r, CalibrationConfig& c) {
-  r.allow_only({"min_factors", "max_factors", "factors"});
+  r.allow_only(key_names(selection_keys()));
   const int k = static_cast<int>(c.factors.size());
-  c.selection.min_factors = static_cast<int>(r.integer("min_factors", 2, -1000, 1000));
-  c.selection.max_factors = static_cast<int>(r.integer("max_factors", 5, -1000, 1000));
+  read_keys(r, selection_keys(), c.selection);
   if (c.selection.min_factors < 1 || c.selection.min_factors > k) {
     r.fail("min_factors",
            "must lie between 1 and the number of factors (" + std::to_string(k) + ")");
@@ -141,17 +134,13 @@ void parse_selection(const YamlReader& r, CalibrationConfig& c) {
 }
 
 void parse_surface(const YamlReader& r, CalibrationConfig& c) {
-  r.allow_only(
-      {"design", "alpha", "centre_points", "center_points", "fraction", "reduce", "reduce_alpha"});
+  // center_points: the American spelling, accepted as well.
+  std::vector<std::string> allowed = key_names(surface_keys());
+  allowed.emplace_back("center_points");
+  r.allow_only(allowed);
   SurfaceConfig& s = c.surface;
-  s.design = r.text("design", "ccd");
-  if (s.design == "central-composite") s.design = "ccd";
-  if (s.design == "box-behnken") s.design = "bbd";
-  if (s.design != "ccd" && s.design != "bbd") {
-    r.fail("design", "'" + s.design + "': use ccd (central composite) or bbd (Box-Behnken)");
-  }
+  read_keys(r, surface_keys(), s);
   if (s.design == "bbd" && r.has("alpha")) r.fail("alpha", "applies to ccd only");
-  s.alpha = r.text("alpha", "2");
   if (s.alpha != "rotatable" && s.alpha != "face") {
     std::istringstream in(s.alpha);
     double v = 0.0;
@@ -161,13 +150,11 @@ void parse_surface(const YamlReader& r, CalibrationConfig& c) {
     }
   }
   const char* centre_key = r.has("center_points") ? "center_points" : "centre_points";
-  s.centre_points = static_cast<int>(
-      r.integer(centre_key, s.design == "ccd" ? 6 : -1, -1000, doe::kMaxCentrePoints));
+  // -1: the Box-Behnken design's own number of centre points.
+  s.centre_points = static_cast<int>(r.integer(centre_key, s.design == "ccd" ? s.centre_points : -1,
+                                               -1000, doe::kMaxCentrePoints));
   if (r.has(centre_key) && s.centre_points < 0) r.fail(centre_key, "must not be negative");
-  s.fraction = static_cast<int>(r.integer("fraction", 0, -1000, 1000));
   if (s.fraction < 0) r.fail("fraction", "must not be negative");
-  s.reduce = r.boolean("reduce", true);
-  s.reduce_alpha = r.positive("reduce_alpha", 0.05);
   if (s.reduce_alpha >= 1.0) r.fail("reduce_alpha", "is a significance level, e.g. 0.05");
   if (s.design == "bbd" && !c.selection.factors.empty() && c.selection.factors.size() < 3) {
     r.fail("design", "Box-Behnken designs need 3 to 7 factors; selection.factors names " +
@@ -176,37 +163,17 @@ void parse_surface(const YamlReader& r, CalibrationConfig& c) {
 }
 
 void parse_target(const YamlReader& r, CalibrationConfig& c) {
-  r.allow_only({"angle", "tolerance", "solutions", "seed"});
-  c.target.angle = r.positive("angle");
+  r.allow_only(key_names(target_keys()));
+  read_keys(r, target_keys(), c.target);
   if (c.target.angle >= 90.0) r.fail("angle", "is an angle of repose in degrees, below 90");
-  c.target.tolerance = r.positive("tolerance", c.target.tolerance);
-  c.target.solutions = static_cast<int>(r.integer("solutions", 5, -1000, 1000));
   if (c.target.solutions < 1) r.fail("solutions", "must be at least 1");
-  const long long seed = r.integer("seed", 1);
-  if (seed < 0) r.fail("seed", "must not be negative");
-  c.target.seed = static_cast<std::uint64_t>(seed);
 }
 
 void parse_measure(const YamlReader& r, CalibrationConfig& c) {
-  r.allow_only({"directions", "fit_range", "first_azimuth", "bin_width", "strip_half_width",
-                "apex_fraction"});
+  r.allow_only(key_names(measure_keys()));
   ReposeOptions& m = c.measure;
-  m.directions = static_cast<int>(r.integer("directions", 4, -1000, kMaxDirections));
+  read_keys(r, measure_keys(), m);
   if (m.directions < 4) r.fail("directions", "must be at least 4");
-  if (r.has("fit_range")) {
-    const YamlReader fr = r.child("fit_range");
-    if (!fr.is_sequence() || fr.size() != 2)
-      fr.fail("expected [low, high] fractions, e.g. [0.2, 0.8]");
-    m.fit_low = fr.at(0).as_number();
-    m.fit_high = fr.at(1).as_number();
-    if (!(m.fit_low >= 0.0 && m.fit_high <= 1.0 && m.fit_high - m.fit_low >= 0.1)) {
-      fr.fail("needs 0 <= low, high <= 1 and high - low >= 0.1");
-    }
-  }
-  m.first_azimuth_deg = r.number("first_azimuth", 0.0);
-  m.bin_width = r.non_negative("bin_width", 0.0);
-  m.strip_half_width = r.non_negative("strip_half_width", 0.0);
-  m.apex_fraction = r.positive("apex_fraction", m.apex_fraction);
   if (m.apex_fraction > 1.0) r.fail("apex_fraction", "is a fraction of the pile height, at most 1");
 }
 
@@ -232,8 +199,7 @@ CalibrationConfig read_calibration(const std::string& text, const std::string& f
   c.file = file;
   c.text = text;
   const YamlReader top(root, "", file);
-  top.allow_only({"scene", "set", "scale", "seeds", "retry", "factors", "screening", "selection",
-                  "response_surface", "target", "measure"});
+  top.allow_only(key_names(calibration_keys()));
 
   const fs::path scene = top.text("scene");
   c.scene = scene.is_absolute() ? scene.string() : (fs::path(file).parent_path() / scene).string();
@@ -253,16 +219,8 @@ CalibrationConfig read_calibration(const std::string& text, const std::string& f
   }
   if (top.has("scale")) {
     const YamlReader s = top.child("scale");
-    s.allow_only({"mass", "radius", "cohesion"});
-    c.scale.mass = s.positive("mass", 1.0);
-    c.scale.radius = s.positive("radius", 1.0);
-    const std::string cohesion = s.text("cohesion", "bond");
-    if (cohesion != "bond" && cohesion != "none") {
-      s.fail("cohesion", "'" + cohesion +
-                             "': use bond (surface energy x radius^2, the pull-off force keeps its "
-                             "ratio to the weight) or none (surface energies as given)");
-    }
-    c.scale.keep_bond_number = cohesion == "bond";
+    s.allow_only(key_names(scale_keys()));
+    read_keys(s, scale_keys(), c.scale);
     if (c.scale.mass > 1.0)
       s.fail("mass", "is the fraction of the scene's mass to pour, in (0, 1]");
   }
@@ -273,13 +231,7 @@ CalibrationConfig read_calibration(const std::string& text, const std::string& f
     }
     c.scale.mass = *scale;
   }
-  const std::string seeds = top.text("seeds", "vary");
-  if (seeds != "vary" && seeds != "same") {
-    top.fail("seeds",
-             "'" + seeds + "': use vary (each run its own seed, so replicates differ) or same");
-  }
-  c.vary_seeds = seeds == "vary";
-  c.retry = top.boolean("retry", true);
+  read_keys(top, calibration_keys(), c);
 
   c.scene_text = read_text(c.scene, "scene file");
   const SceneSpec base = load_scene(c.scene, c.set);

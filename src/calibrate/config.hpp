@@ -23,6 +23,7 @@ struct Factor {
 };
 
 struct ScreeningConfig {
+  std::string design = "plackett-burman";  ///< the only screening design (alias pb)
   int runs = 12;        ///< Plackett-Burman size; the columns left over are dummy factors
   double alpha = 0.05;  ///< significance level of the screening
 };

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "holeform/experiment_keys.hpp"
 #include "io/scene_error.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -16,41 +17,15 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void read_jaw(const YamlReader& r, JawParams& j) {
-  r.allow_only({"length", "thickness", "heel", "clearance", "stiffness", "pretension", "damping",
-                "opening_limit_deg", "density"});
-  j.length = r.positive("length", j.length);
-  j.thickness = r.positive("thickness", j.thickness);
-  j.heel = r.positive("heel", j.heel);
-  j.clearance = r.non_negative("clearance", j.clearance);
-  j.stiffness = r.positive("stiffness", j.stiffness);
-  j.pretension = r.non_negative("pretension", j.pretension);
-  j.damping = r.non_negative("damping", j.damping);
-  j.opening_limit = r.positive("opening_limit_deg", j.opening_limit / kDeg) * kDeg;
-  j.density = r.positive("density", j.density);
+  r.allow_only(key_names(jaw_keys()));
+  read_keys(r, jaw_keys(), j);
   if (j.opening_limit >= 90.0 * kDeg) r.fail("opening_limit_deg", "must be below 90");
 }
 
 void read_seeder(const YamlReader& r, SeederParams& s) {
-  r.allow_only({"tip_radius", "insertion_depth", "forward_speed", "slip", "bottom_time",
-                "inclination_deg", "punches", "lead_time", "after_exit", "wheel_mass",
-                "coupling_interval", "mbd_time_step", "punch_length", "punch_width",
-                "punch_thickness", "jaw"});
-  s.tip_radius = r.positive("tip_radius", s.tip_radius);
-  s.insertion_depth = r.positive("insertion_depth", s.insertion_depth);
-  s.forward_speed = r.positive("forward_speed", s.forward_speed);
-  s.slip = r.number("slip", s.slip);
-  s.bottom_time = r.positive("bottom_time", s.bottom_time);
-  s.inclination = r.positive("inclination_deg", s.inclination / kDeg) * kDeg;
-  s.punches = static_cast<int>(r.integer("punches", s.punches, -1000, 100));
+  r.allow_only(key_names(seeder_keys()));
+  read_keys(r, seeder_keys(), s);
   if (s.punches < 1) r.fail("punches", "must be >= 1");
-  s.lead_time = r.non_negative("lead_time", s.lead_time);
-  s.after_exit = r.non_negative("after_exit", s.after_exit);
-  s.wheel_mass = r.positive("wheel_mass", s.wheel_mass);
-  s.coupling_interval = r.positive("coupling_interval", s.coupling_interval);
-  s.mbd_time_step = r.positive("mbd_time_step", s.mbd_time_step);
-  s.punch_length = r.positive("punch_length", s.punch_length);
-  s.punch_width = r.positive("punch_width", s.punch_width);
-  s.punch_thickness = r.positive("punch_thickness", s.punch_thickness);
   if (s.insertion_depth >= s.punch_length) {
     r.fail("insertion_depth", "must be less than punch_length (the root stays out of the soil)");
   }
@@ -107,7 +82,7 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
     device.name = name;
     const std::filesystem::path stl = d.text("stl");
     device.stl = (stl.is_absolute() ? stl : dir / stl).lexically_normal().string();
-    device.stl_scale = d.positive("scale", 1.0);
+    device.stl_scale = d.positive("scale", device.stl_scale);
   } else {
     const std::string kind_name = d.text("kind", name);
     const std::optional<PunchKind> kind = punch_kind_from_name(kind_name);
@@ -138,11 +113,8 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
 }
 
 void read_bin(const YamlReader& r, HoleformBin& b) {
-  r.allow_only({"length", "width", "depth", "scene_depth"});
-  if (r.has("length")) b.length = r.positive("length");
-  if (r.has("width")) b.width = r.positive("width");
-  if (r.has("depth")) b.depth = r.positive("depth");
-  b.scene_depth = r.positive("scene_depth", b.scene_depth);
+  r.allow_only(key_names(bin_keys()));
+  read_keys(r, bin_keys(), b);
 }
 
 }  // namespace
@@ -177,7 +149,7 @@ HoleformExperiment read_experiment(const std::string& path,
   HoleformExperiment x;
   x.file = path;
   const YamlReader top(root, "", path);
-  top.allow_only({"bed", "bin", "devices", "seeder", "analysis", "output", "threads"});
+  top.allow_only(key_names(experiment_keys()));
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   x.bed_scene = (dir / top.text("bed")).lexically_normal().string();
   if (!std::filesystem::exists(x.bed_scene)) {
@@ -212,21 +184,15 @@ HoleformExperiment read_experiment(const std::string& path,
   }
   if (top.has("analysis")) {
     const YamlReader a = top.child("analysis");
-    a.allow_only({"displacement_threshold", "jaw_open_angle_deg"});
-    x.analysis.displacement_threshold =
-        a.positive("displacement_threshold", x.analysis.displacement_threshold);
-    x.analysis.jaw_open_angle =
-        a.positive("jaw_open_angle_deg", x.analysis.jaw_open_angle / kDeg) * kDeg;
+    a.allow_only(key_names(analysis_keys()));
+    read_keys(a, analysis_keys(), x.analysis);
   }
   if (top.has("output")) {
     const YamlReader o = top.child("output");
-    o.allow_only({"forces_interval", "section_interval", "section_half_width", "vtk"});
-    x.output.forces_interval = o.positive("forces_interval", x.output.forces_interval);
-    x.output.section_interval = o.positive("section_interval", x.output.section_interval);
-    x.output.section_half_width = o.positive("section_half_width", x.output.section_half_width);
-    x.output.vtk = o.boolean("vtk", x.output.vtk);
+    o.allow_only(key_names(holeform_output_keys()));
+    read_keys(o, holeform_output_keys(), x.output);
   }
-  x.threads = static_cast<int>(top.integer("threads", 0, 0, 4096));
+  read_keys(top, experiment_keys(), x);
   return x;
 }
 

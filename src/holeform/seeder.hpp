@@ -18,15 +18,16 @@
 namespace clod {
 
 struct JawParams {
-  double length = 0.045;        ///< hinge to heel, along the punch (m)
-  double thickness = 0.002;     ///< m
-  double heel = 0.012;          ///< how far the heel sticks out from the plate (m)
-  double clearance = 0.0005;    ///< gap between the punch's +x face and the jaw (m)
-  double stiffness = 0.02;      ///< torsional spring (N m/rad)
-  double pretension = 0.007;    ///< spring torque holding the closed jaw on its stop (N m)
-  double damping = 5e-4;        ///< N m s/rad
-  double opening_limit = 0.35;  ///< rad (20 deg)
-  double density = 7800;        ///< kg/m^3, for its mass and inertia
+  double length = 0.045;      ///< hinge to heel, along the punch (m)
+  double thickness = 0.002;   ///< m
+  double heel = 0.012;        ///< how far the heel sticks out from the plate (m)
+  double clearance = 0.0005;  ///< gap between the punch's +x face and the jaw (m)
+  double stiffness = 0.02;    ///< torsional spring (N m/rad)
+  double pretension = 0.007;  ///< spring torque holding the closed jaw on its stop (N m)
+  double damping = 5e-4;      ///< N m s/rad
+  /// rad: 20 deg, as docs/holeform.md gives it (was 0.35 rad, 20.05 deg)
+  double opening_limit = 20.0 * 3.14159265358979323846 / 180.0;
+  double density = 7800;  ///< kg/m^3, for its mass and inertia
 };
 
 struct SeederParams {
