@@ -59,6 +59,7 @@ clod_test(app_tests
   app/exit_status_test.cpp
   app/exit_codes_test.cpp
   app/docs_keys_test.cpp
+  app/validate_kinds_test.cpp
   app/file_defaults_test.cpp
 )
 target_link_libraries(app_tests PRIVATE clod_app)

@@ -1,5 +1,5 @@
 // clod run SCENE --out DIR: one simulation from a scene file.
-// clod validate SCENE: the same checks without running.
+// clod validate SCENE: the same checks without running (other kinds of file: validate_kinds).
 #include <omp.h>
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +17,7 @@
 #include "app/creep_monitor.hpp"
 #include "app/mechanism_run.hpp"
 #include "app/progress.hpp"
+#include "app/validate_kinds.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_writer.hpp"
@@ -372,10 +373,14 @@ void register_run_command(CLI::App& app) {
 void register_validate_command(CLI::App& app) {
   auto scene_path = std::make_shared<std::string>();
   auto sets = std::make_shared<std::vector<std::string>>();
-  CLI::App* validate = app.add_subcommand("validate", "Check a scene file without running it");
-  validate->add_option("scene", *scene_path, "Scene file (YAML)")->required();
-  validate->add_option("--set", *sets, "Override a scene entry: KEY.PATH=VALUE (repeatable)");
-  validate->callback([scene_path, sets] { validate_scene(*scene_path, *sets); });
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check a scene, calibration or hole-forming experiment file without running it");
+  validate->add_option("scene", *scene_path, "Scene, calibration or experiment file (YAML)")
+      ->required();
+  validate->add_option("--set", *sets, "Override an entry: KEY.PATH=VALUE (repeatable)");
+  validate->callback([scene_path, sets] {
+    if (!validate_other_kind(*scene_path, *sets)) validate_scene(*scene_path, *sets);
+  });
 }
 
 }  // namespace clod
