@@ -1,5 +1,5 @@
 // clod run SCENE --out DIR: one simulation from a scene file.
-// clod validate SCENE: the same checks without running.
+// clod validate SCENE: the same checks without running (other kinds of file: validate_kinds).
 #include <omp.h>
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +17,7 @@
 #include "app/creep_monitor.hpp"
 #include "app/mechanism_run.hpp"
 #include "app/progress.hpp"
+#include "app/validate_kinds.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_writer.hpp"
@@ -433,10 +434,12 @@ void register_run_command(CLI::App& app) {
 void register_validate_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* validate = app.add_subcommand(
-      "validate", "Check a scene file (and a restart or an output folder) without running it");
-  validate->add_option("scene", options->scene, "Scene file (YAML)")->required();
-  validate->add_option("--set", options->sets,
-                       "Override a scene entry: KEY.PATH=VALUE (repeatable)");
+      "validate",
+      "Check a scene (and a restart or an output folder), calibration or hole-forming experiment "
+      "file without running it");
+  validate->add_option("scene", options->scene, "Scene, calibration or experiment file (YAML)")
+      ->required();
+  validate->add_option("--set", options->sets, "Override an entry: KEY.PATH=VALUE (repeatable)");
   validate->add_option("--restart", options->restart,
                        "Check a restart from this checkpoint as clod run --restart would");
   validate->add_flag("--allow-scene-change", options->allow_scene_change,
@@ -444,7 +447,9 @@ void register_validate_command(CLI::App& app) {
   validate->add_option("--out,-o", options->out,
                        "Check this output folder as clod run --out would (nothing is written)");
   validate->add_flag("--overwrite", options->overwrite, "With --out: as clod run --overwrite");
-  validate->callback([options] { validate_scene(*options); });
+  validate->callback([options] {
+    if (!validate_other_kind(options->scene, options->sets)) validate_scene(*options);
+  });
 }
 
 }  // namespace clod
