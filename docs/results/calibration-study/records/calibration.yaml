@@ -1,0 +1,61 @@
+# The reference study's calibration of the soil's contact parameters (Sections 2.7 and 3.1 of
+# shared/reference/bionic-hole-forming-study.md) on its funnel test, at full scale:
+#   clod calibrate scenes/calibration/study.yaml --out runs/calibration-study
+# Seven factors with Table 3's levels, a 12-run Plackett-Burman screening with the four dummy
+# columns X8-X11 as the error (Tables 4-5), a central composite design with +-2 axial points and
+# six centre points over the significant factors (Tables 6-7: 30 runs for four factors; the
+# study calls it Box-Behnken), the quadratic model reduced by backward elimination (Table 8,
+# Eq. 9), and the settings for the measured 39.37 deg, confirmed by one more run.
+# Full scale is about 18,000 particles per run: hours per run on 2 cores, so this is a job for
+# a cluster (mpirun -n K clod calibrate ...). scenes/calibration/demo.yaml is a scaled version
+# for a small machine. docs/calibration.md explains every key.
+scene: ../funnel_repose.yaml
+set:                                # every run: no VTK, only the first and last state
+  - output.vtk=false
+  - output.interval=0
+  - output.forces_csv=false
+factors:                            # Table 3; the interactions are [soil, soil] and [soil, steel]
+  - name: X1
+    description: Soil-to-soil collision restitution coefficient
+    keys: [interactions.0.restitution]
+    low: 0.2
+    high: 0.6
+  - name: X2
+    description: Soil-to-soil static friction coefficient
+    keys: [interactions.0.static_friction]
+    low: 0.2
+    high: 0.6
+  - name: X3
+    description: Soil-to-soil dynamic (rolling) friction coefficient
+    keys: [interactions.0.rolling_friction]
+    low: 0.05
+    high: 0.35
+  - name: X4
+    description: Soil-to-steel collision restitution coefficient
+    keys: [interactions.1.restitution, interactions.2.restitution]   # plate and funnel
+    low: 0.3
+    high: 0.7
+  - name: X5
+    description: Soil-to-steel static friction coefficient
+    keys: [interactions.1.static_friction, interactions.2.static_friction]   # plate and funnel
+    low: 0.2
+    high: 0.6
+  - name: X6
+    description: Soil-to-steel dynamic (rolling) friction coefficient
+    keys: [interactions.1.rolling_friction, interactions.2.rolling_friction]   # plate and funnel
+    low: 0.05
+    high: 0.25
+  - name: X7                        # the soil-soil surface energy (soil-steel has none, Section 2.6;
+                                    # add interactions.1.surface_energy for the other reading)
+    description: JKR surface energy (J/m^2)
+    keys: [interactions.0.surface_energy]
+    low: 0.05                       # Table 3 gives 0.25 as its centre, Table 6 uses 0.20, the
+    high: 0.35                      # mid level, which the non-significant case uses too
+screening: {design: plackett-burman, runs: 12, alpha: 0.05}
+selection: {min_factors: 2, max_factors: 5}
+response_surface: {design: ccd, alpha: 2, centre_points: 6, reduce: true, reduce_alpha: 0.05}
+target: {angle: 39.37, tolerance: 0.01, solutions: 5}
+# 36 directions, not the study's four: at the optimum the 4-direction mean of one pile scatters by
+# 2.1 deg between seeds, the 36-direction mean by 0.5 deg (docs/results/repose-at-optimum.md), and
+# X3's coded effect is 0.84 deg (Eq. 9). Set 4 to measure as the study's inclinometer did.
+measure: {directions: 36}
