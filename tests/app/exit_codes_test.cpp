@@ -13,22 +13,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/shell_command.hpp"
+
 namespace fs = std::filesystem;
 
 namespace clod {
 namespace {
 
-struct Result {
-  int code = 0;
-  std::string out, err;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = test::CommandResult;
+using test::read_text;
 
 class ExitCodes : public ::testing::Test {
  protected:
@@ -43,10 +36,8 @@ class ExitCodes : public ::testing::Test {
 
   // `clod ARGS` in a shell (ARGS as written), with its exit status, stdout and stderr.
   Result clod(const std::string& args, const std::string& prefix = "") const {
-    const std::string command = prefix + std::string(CLOD_BINARY) + " " + args + " > " +
-                                (dir_ / "out").string() + " 2> " + (dir_ / "err").string();
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir_ / "out"), read(dir_ / "err")};
+    return test::run_shell(prefix + std::string(CLOD_BINARY) + " " + args, dir_ / "out",
+                           dir_ / "err");
   }
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
@@ -171,7 +162,7 @@ particles:
   const Result r = clod("run " + scene + " --out " + path("nan") + " -q");
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "clod run: failed: particle 0")) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(read(dir_ / "nan" / "run.json"))["status"], "failed");
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir_ / "nan" / "run.json"))["status"], "failed");
 }
 
 TEST_F(ExitCodes, OutOfMemoryIs4WithoutStdBadAlloc) {

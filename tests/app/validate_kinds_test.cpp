@@ -12,23 +12,15 @@
 #include <string>
 
 #include "app/validate_kinds.hpp"
+#include "support/shell_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace clod {
 namespace {
 
-struct Result {
-  int code = 0;
-  std::string out, err;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = test::CommandResult;
+using test::read_text;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -52,10 +44,8 @@ class ValidateKinds : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Result validate(const std::string& args) const {
-    const std::string command = std::string(CLOD_BINARY) + " validate " + args + " > " +
-                                (dir_ / "out").string() + " 2> " + (dir_ / "err").string();
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir_ / "out"), read(dir_ / "err")};
+    return test::run_shell(std::string(CLOD_BINARY) + " validate " + args, dir_ / "out",
+                           dir_ / "err");
   }
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
@@ -142,7 +132,7 @@ TEST_F(ValidateKinds, ABadExperimentExits2NamingTheKey) {
 }
 
 TEST_F(ValidateKinds, AnExperimentWithABadBedSceneExits2NamingTheBed) {
-  std::string bed = read(kBed);
+  std::string bed = read_text(kBed);
   const std::string good = "restitution: 0.4";
   bed.replace(bed.find(good), good.size(), "restitution: 1.4");
   write("bed.yaml", bed);

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/shell_command.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,24 +23,15 @@ namespace fs = std::filesystem;
 namespace clod {
 namespace {
 
-struct Result {
-  int code = 0;
-  std::string out, err;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = test::CommandResult;
+using test::read_text;
 
 /// Every file and folder under `dir`, with the files' bytes: what "untouched" compares.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = fs::relative(e.path(), dir).string();
-    files[name] = e.is_directory() ? std::string("<folder>") : read(e.path());
+    files[name] = e.is_directory() ? std::string("<folder>") : read_text(e.path());
   }
   return files;
 }
@@ -89,11 +82,8 @@ class Overwrite : public ::testing::Test {
 
   // `clod ARGS` in a shell (ARGS as written, after `prefix`), with its status, stdout, stderr.
   Result clod(const std::string& args, const std::string& prefix = "") const {
-    const std::string command = prefix + std::string(CLOD_BINARY) + " " + args + " > " +
-                                (dir_ / "stdout").string() + " 2> " + (dir_ / "stderr").string();
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir_ / "stdout"),
-            read(dir_ / "stderr")};
+    return test::run_shell(prefix + std::string(CLOD_BINARY) + " " + args, dir_ / "stdout",
+                           dir_ / "stderr");
   }
   // clod run of the scene into run/, with `extra` options.
   Result run(const std::string& extra = "") const {
@@ -111,7 +101,7 @@ class Overwrite : public ::testing::Test {
     }
     return names;
   }
-  nlohmann::json record() const { return nlohmann::json::parse(read(out_ / "run.json")); }
+  nlohmann::json record() const { return nlohmann::json::parse(read_text(out_ / "run.json")); }
 
   fs::path dir_, out_;
   std::string scene_;
@@ -196,7 +186,7 @@ TEST_F(Overwrite, AnOverwriteReplacesTheFolderAndLeavesNoSibling) {
   const std::string command = std::string(CLOD_BINARY) + " run " + scene_ + " --out " +
                               out_.string() + " --overwrite --set simulation.end_time=1e-3 > " +
                               (out_ / "run.log").string() + " 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << read(out_ / "run.log");
+  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << read_text(out_ / "run.log");
   EXPECT_EQ(record()["status"], "finished");
   EXPECT_EQ(record()["end_time"], 1e-3);
   // Nothing of the earlier run is left: its VTK frames are gone, the checkpoint is the new one.
@@ -205,8 +195,9 @@ TEST_F(Overwrite, AnOverwriteReplacesTheFolderAndLeavesNoSibling) {
   EXPECT_TRUE(fs::exists(out_ / "checkpoint" / "final.ckpt"));
   EXPECT_TRUE(fs::exists(out_ / "scene.yaml"));
   // What is not Clod's stays, the log with the whole run's output in it.
-  EXPECT_EQ(read(out_ / "notes.txt"), "the caller's file\n");
-  EXPECT_NE(read(out_ / "run.log").find("clod run: "), std::string::npos) << read(out_ / "run.log");
+  EXPECT_EQ(read_text(out_ / "notes.txt"), "the caller's file\n");
+  EXPECT_NE(read_text(out_ / "run.log").find("clod run: "), std::string::npos)
+      << read_text(out_ / "run.log");
   EXPECT_TRUE(siblings().empty()) << siblings().front();
   // --overwrite of a folder that does not exist yet is a plain run.
   fs::remove_all(out_);
@@ -231,7 +222,7 @@ TEST_F(Overwrite, AFolderThatCannotBeReplacedIsRefusedBeforeTheRun) {
   std::ofstream(dir_ / "ckpt") << "not a folder\n";
   const Result file = clod("run " + scene_ + " --out " + (dir_ / "ckpt").string() + " --overwrite");
   EXPECT_EQ(file.code, 2) << file.err;
-  EXPECT_EQ(read(dir_ / "ckpt"), "not a folder\n");
+  EXPECT_EQ(read_text(dir_ / "ckpt"), "not a folder\n");
   EXPECT_TRUE(siblings().empty());
 }
 
