@@ -4,6 +4,7 @@
 #   stages (default: all, in order): init settle tile bench table
 #   env: CODES="clod lig lmp"  NS="10000 50000 200000"  NPS="1 2"  NBENCH=2000  NWARM=1000
 #        CLOD=(built here)  PEERS=../shared/peers  WORK=bench/work  SETTLE_THREADS=$(nproc)
+#        BED=own (each code settles its own bed) | lig (every code runs the bed LIGGGHTS settled)
 # Clod is timed as built for this CPU: unless CLOD names a binary, the script builds one with
 # -march=native (-DCLOD_NATIVE=ON, which a plain build leaves off) in build-native/.
 # Everything is written under $WORK/settle (git-ignored); the table also goes to
@@ -20,11 +21,19 @@ NS="${NS:-10000 50000 200000}"
 NPS="${NPS:-1 2}"
 NBENCH="${NBENCH:-2000}"; NWARM="${NWARM:-1000}"
 SETTLE_THREADS="${SETTLE_THREADS:-$(nproc)}"
+BED="${BED:-own}"
 PY=/usr/bin/python3
 MPI="mpirun --allow-run-as-root --bind-to core"
 declare -A EXE=([lig]=liggghts [lmp]=lmp) EXT=([lig]=liggghts [lmp]=lammps)
 declare -A RX=([10000]=1 [50000]=5 [200000]=5) RY=([10000]=1 [50000]=1 [200000]=4)
-W="$WORK/settle"
+# Each code's own bed differs in contacts per particle (each contact law packs its own bed), so
+# the speeds compare codes doing different work; BED=lig gives all three the same particles, in
+# a folder of its own.
+case $BED in
+own) W="$WORK/settle" ;;
+lig) W="$WORK/settle-ligbed" ;;
+*) echo "run_settle: BED=$BED: use own or lig" >&2; exit 1 ;;
+esac
 
 die() { echo "run_settle: $*" >&2; exit 1; }
 for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4)"; done
@@ -78,8 +87,13 @@ for st in $STAGES; do
     if [[ " $codes " == *" clod "* ]]; then
       $PY "$BENCH/tools/lammps_data_to_clod_csv.py" init_10000.data init_10000.csv | tee init_10000.box
     fi ;;
-  settle)  # settle the 10k lattice for 0.8 s, once per code (untimed)
-    for c in $codes; do
+  settle)  # settle the 10k lattice for 0.8 s, once per code (untimed); BED=lig: LIGGGHTS only
+    settlers=$codes
+    if [ "$BED" = lig ]; then
+      command -v liggghts >/dev/null || die "BED=lig needs liggghts: apt-get install liggghts"
+      settlers=lig
+    fi
+    for c in $settlers; do
       echo "settle $c 10000"
       if [ "$c" = clod ]; then
         b=($(box init_10000.box))
@@ -94,8 +108,15 @@ for st in $STAGES; do
       fi
     done ;;
   tile)    # tile the settled 10k bed laterally to each N (periodic in x, y: seamless)
-    for c in $codes; do for N in $NS; do
-      if [ "$c" = clod ]; then
+    tilers=$codes
+    [ "$BED" = lig ] && tilers="lig $(echo $codes | sed 's/\blig\b//')"
+    for c in $tilers; do for N in $NS; do
+      if [ "$BED" = lig ] && [ "$c" = lmp ]; then
+        ln -sf settled_lig_$N.data settled_lmp_$N.data     # the same file, read as atom_style sphere
+      elif [ "$BED" = lig ] && [ "$c" = clod ]; then
+        $PY "$BENCH/tools/lammps_data_to_clod_csv.py" settled_lig_$N.data settled_clod_$N.csv \
+            | tee settled_clod_$N.box
+      elif [ "$c" = clod ]; then
         b=($(box init_10000.box))
         Lx=$($PY -c "print(${b[1]}-${b[0]})"); Ly=$($PY -c "print(${b[3]}-${b[2]})")
         $PY "$BENCH/tools/tile_clod_csv.py" clod_settle_10000/particles.csv "$Lx" "$Ly" ${RX[$N]} ${RY[$N]} \
@@ -113,6 +134,10 @@ for st in $STAGES; do
         b=($(box init_10000.box))
         end=$($PY -c "print(($NWARM + $NBENCH) * 1e-5)")
         max=$($PY -c "print('[%.9g,%.9g,%.9g]' % (${b[0]}+${RX[$N]}*(${b[1]}-${b[0]}), ${b[2]}+${RY[$N]}*(${b[3]}-${b[2]}), ${b[5]}))")
+        if [ "$BED" = lig ]; then         # the tiled LIGGGHTS bed's own box
+          b=($(box settled_clod_$N.box))
+          max="[${b[1]},${b[3]},${b[5]}]"
+        fi
         rm -rf clod_bench_$tag
         OMP_NUM_THREADS=$np OMP_PLACES=cores OMP_PROC_BIND=close \
           /usr/bin/time -v -o mem.$tag.r0.txt "$CLOD" run "$BENCH/settle/bench.yaml" --out clod_bench_$tag \

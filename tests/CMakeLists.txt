@@ -44,6 +44,7 @@ clod_test(solver_tests
   solver/simulation_test.cpp
   solver/mesh_contact_test.cpp
   solver/run_checks_test.cpp
+  solver/pair_shares_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp
@@ -54,6 +55,7 @@ clod_test(io_tests
   io/limits_command_test.cpp
   io/overwrite_test.cpp
   io/scene_defaults_test.cpp
+  io/checkpoint_view_test.cpp
 )
 add_dependencies(io_tests clod)
 clod_test(app_tests

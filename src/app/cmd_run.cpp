@@ -234,7 +234,7 @@ void run_scene(const RunOptions& o) {
     ScopedPhase phase(sim.timers().output);
     const std::filesystem::path checkpoints = writer.dir() / "checkpoint";
     std::filesystem::create_directories(checkpoints);
-    write_checkpoint((checkpoints / name).string(), sim.save_state(), digest, physics,
+    write_checkpoint((checkpoints / name).string(), sim.state_view(), digest, physics,
                      mechanism ? std::optional(mechanism->save()) : std::nullopt);
   };
   const double half_dt = 0.5 * built.time_step;

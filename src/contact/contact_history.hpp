@@ -12,6 +12,13 @@ struct ContactHistory {
   double jkr_root = 0.0;  ///< sqrt of the last JKR contact radius, to warm-start the next solve
 };
 
+/// Whether a contact carries nothing from step to step (never touched, or reset since).
+CLOD_HD bool is_empty(const ContactHistory& h) {
+  return h.tangential.x == 0.0 && h.tangential.y == 0.0 && h.tangential.z == 0.0 &&
+         h.rolling.x == 0.0 && h.rolling.y == 0.0 && h.rolling.z == 0.0 && h.bonded == 0.0 &&
+         h.jkr_root == 0.0;
+}
+
 /// The same contact seen from the other particle: vectors change sign, flags do not.
 CLOD_HD ContactHistory swapped(const ContactHistory& h) {
   return {-h.tangential, -h.rolling, h.bonded, h.jkr_root};

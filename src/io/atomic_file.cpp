@@ -12,23 +12,34 @@
 
 namespace clod {
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(path.string() +
-                       ": cannot create the file; check that its folder exists and is writable");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw InternalError(path.string() + ": write failed (disk full?)");
-    }
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)), temporary_(path_) {
+  temporary_ += ".tmp." + std::to_string(::getpid());
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) {
+    throw InputError(path_.string() +
+                     ": cannot create the file; check that its folder exists and is writable");
   }
-  std::filesystem::rename(temporary, path);
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temporary_, ignored);
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw InternalError(path_.string() + ": write failed (disk full?)");
+  out_.close();
+  std::filesystem::rename(temporary_, path_);
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  AtomicFile file(path);
+  file.write(content);
+  file.commit();
 }
 
 void create_folder(const std::filesystem::path& dir, const std::string& option) {
@@ -41,13 +52,14 @@ void create_folder(const std::filesystem::path& dir, const std::string& option) 
 }
 
 std::string fnv1a_digest(std::string_view text) {
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ULL;
-  }
+  Fnv1a hash;
+  hash.add(text);
+  return hash.hex();
+}
+
+std::string Fnv1a::hex() const {
   char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash_));
   return buffer;
 }
 

@@ -16,26 +16,36 @@ namespace {
 
 constexpr char kMagic[8] = {'C', 'L', 'O', 'D', 'C', 'K', 'P', 'T'};
 
+// Streams the payload into the file as it goes, with its digest: a checkpoint is as large as
+// the state (about 120 MB for 200,000 particles), and assembling it in memory first (twice,
+// with the digest appended) was the peak of a whole run's memory.
 class Writer {
  public:
+  explicit Writer(AtomicFile& file) : file_(file) {}
   template <class T>
   void value(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    bytes({reinterpret_cast<const char*>(&v), sizeof v});
   }
   template <class T>
   void vector(const std::vector<T>& v) {
     value(static_cast<std::uint64_t>(v.size()));
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    bytes({reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)});
   }
   void text(const std::string& s) {
     value(static_cast<std::uint64_t>(s.size()));
-    bytes_ += s;
+    bytes(s);
   }
-  const std::string& bytes() const { return bytes_; }
+  /// The payload's digest so far.
+  std::string digest() const { return digest_.hex(); }
 
  private:
-  std::string bytes_;
+  void bytes(std::string_view b) {
+    digest_.add(b);
+    file_.write(b);
+  }
+  AtomicFile& file_;
+  Fnv1a digest_;
 };
 
 class Reader {
@@ -194,12 +204,13 @@ MechanismState read_mechanism(Reader& r) {
   return m;
 }
 
-}  // namespace
-
-void write_checkpoint(const std::string& path, const SimulationState& s, const std::string& digest,
-                      const std::string& physics_digest,
-                      const std::optional<MechanismState>& mechanism) {
-  Writer w;
+/// One writer for SimulationState and SimulationStateView (same member names).
+template <class State>
+void write_state(const std::string& path, const State& s, const std::string& digest,
+                 const std::string& physics_digest,
+                 const std::optional<MechanismState>& mechanism) {
+  AtomicFile file(path);
+  Writer w(file);
   for (char c : kMagic) w.value(c);
   w.value(kCheckpointFormat);
   w.text(kVersion);
@@ -244,15 +255,43 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const s
   if (mechanism) write_mechanism(w, *mechanism);
   // The payload's FNV-1a 64 digest as its last 16 hex digits: a damaged file is refused on
   // reading instead of restarting into a different run.
-  write_file_atomically(path, w.bytes() + fnv1a_digest(w.bytes()));
+  file.write(w.digest());
+  file.commit();
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const SimulationState& state,
+                      const std::string& digest, const std::string& physics_digest,
+                      const std::optional<MechanismState>& mechanism) {
+  write_state(path, state, digest, physics_digest, mechanism);
+}
+
+void write_checkpoint(const std::string& path, const SimulationStateView& state,
+                      const std::string& digest, const std::string& physics_digest,
+                      const std::optional<MechanismState>& mechanism) {
+  write_state(path, state, digest, physics_digest, mechanism);
 }
 
 LoadedCheckpoint read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the checkpoint (check the path)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string bytes = buffer.str();
+  // Straight into one string of the file's size (a stringstream and its copy were two more).
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string bytes;
+  if (file_size >= 0) {
+    bytes.resize(static_cast<std::size_t>(file_size));
+    if (file_size > 0 && !in.read(bytes.data(), file_size)) {
+      throw InputError(path + ": cannot read the checkpoint (check the file)");
+    }
+  } else {  // not seekable (a pipe): read it as it comes
+    in.clear();
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    bytes = buffer.str();
+  }
   constexpr std::size_t kDigest = 16;  // hex digits of the FNV-1a 64 payload digest
   if (bytes.size() < sizeof kMagic + kDigest ||
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {

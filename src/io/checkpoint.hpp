@@ -22,6 +22,10 @@ inline constexpr std::uint32_t kCheckpointFormat = 5;
 void write_checkpoint(const std::string& path, const SimulationState& state,
                       const std::string& scene_digest, const std::string& physics_digest,
                       const std::optional<MechanismState>& mechanism = std::nullopt);
+/// The same from the live state (Simulation::state_view), byte for byte the same file.
+void write_checkpoint(const std::string& path, const SimulationStateView& state,
+                      const std::string& scene_digest, const std::string& physics_digest,
+                      const std::optional<MechanismState>& mechanism = std::nullopt);
 
 struct LoadedCheckpoint {
   SimulationState state;

@@ -37,9 +37,10 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   // twice.)
   const std::size_t blocks = (n + kRowBlock - 1) / kRowBlock;
   block_partners_.resize(blocks);
-  // The previous list stays readable while the new one is written into the spare buffers, which
-  // keep their capacity from build to build: fresh allocations of this size come straight from
-  // the kernel, and their first-touch page faults were a third of a funnel's rebuild.
+  // The previous list stays readable while the new rows are counted into the spare offsets. The
+  // buffers keep their capacity from build to build: fresh allocations of this size come
+  // straight from the kernel, and their first-touch page faults were a third of a funnel's
+  // rebuild.
   std::vector<std::size_t>& offsets = spare_offsets_;
   offsets.resize(n + 1);
   offsets[0] = 0;
@@ -60,34 +61,34 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
     }
   }
   for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-  std::vector<std::uint32_t>& partner = spare_partner_;
-  std::vector<ContactHistory>& history = spare_history_;
-  partner.resize(offsets[n]);
-  history.resize(offsets[n]);
 
-  // Copy the partners and map the previous list's history onto the new pairs (every entry is
-  // written: the old history, or none).
-  const std::vector<std::size_t>& old_offsets = offsets_;
-  const std::vector<std::uint32_t>& old_partner = partner_;
-  const std::vector<ContactHistory>& old_history = history_;
-  const bool have_old = !old_partner.empty() && old_slot.size() == n;
+  // The previous list's history, reduced to its non-empty entries (the pairs that touch or
+  // have touched), keyed by their old rows. Only these can carry over: every other new pair
+  // starts from an empty history anyway. Keeping this small table instead of a whole second
+  // copy of the list saves one history entry (64 B) per listed pair, most of which never
+  // touch, and the lookups below scan short rows.
+  const bool have_old = !partner_.empty() && old_slot.size() == n;
+  if (have_old) keep_touched_history();
+
+  partner_.resize(offsets[n]);
+  history_.resize(offsets[n]);
 #pragma omp parallel for schedule(dynamic, 1) if (n > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::vector<std::uint32_t>& found = block_partners_[b];
     const std::size_t first = offsets[b * kRowBlock];
-    std::copy(found.begin(), found.end(), partner.begin() + static_cast<std::ptrdiff_t>(first));
+    std::copy(found.begin(), found.end(), partner_.begin() + static_cast<std::ptrdiff_t>(first));
     const std::size_t end = std::min(n, (b + 1) * kRowBlock);
     for (std::size_t i = b * kRowBlock; i < end; ++i) {
       const std::size_t oi = have_old ? old_slot[i] : kNewSlot;
       for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        history[k] = ContactHistory{};
+        history_[k] = ContactHistory{};
         if (oi == kNewSlot) continue;
-        const std::size_t oj = old_slot[partner[k]];
+        const std::size_t oj = old_slot[partner_[k]];
         if (oj == kNewSlot) continue;
         const std::size_t lo = std::min(oi, oj), hi = std::max(oi, oj);
-        for (std::size_t q = old_offsets[lo]; q < old_offsets[lo + 1]; ++q) {
-          if (old_partner[q] == hi) {
-            history[k] = oi == lo ? old_history[q] : swapped(old_history[q]);
+        for (std::size_t q = kept_offsets_[lo]; q < kept_offsets_[lo + 1]; ++q) {
+          if (kept_partner_[q] == hi) {
+            history_[k] = oi == lo ? kept_history_[q] : swapped(kept_history_[q]);
             break;
           }
         }
@@ -95,11 +96,43 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
     }
   }
   offsets_.swap(offsets);
-  partner_.swap(partner);
-  history_.swap(history);
 
   build_incoming(n);
   ++builds_;
+}
+
+void NeighborList::keep_touched_history() {
+  const std::size_t rows = offsets_.size() - 1;
+  const std::size_t blocks = (rows + kRowBlock - 1) / kRowBlock;
+  // Count per block, then fill each block's part: the table is the same whatever the threads.
+  kept_block_start_.assign(blocks + 1, 0);
+#pragma omp parallel for schedule(static) if (rows > 2048)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t count = 0;
+    const std::size_t end = offsets_[std::min(rows, (b + 1) * kRowBlock)];
+    for (std::size_t q = offsets_[b * kRowBlock]; q < end; ++q)
+      count += is_empty(history_[q]) ? 0 : 1;
+    kept_block_start_[b + 1] = count;
+  }
+  for (std::size_t b = 0; b < blocks; ++b) kept_block_start_[b + 1] += kept_block_start_[b];
+  kept_offsets_.resize(rows + 1);
+  kept_partner_.resize(kept_block_start_[blocks]);
+  kept_history_.resize(kept_block_start_[blocks]);
+  kept_offsets_[0] = 0;
+#pragma omp parallel for schedule(static) if (rows > 2048)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t out = kept_block_start_[b];
+    const std::size_t end = std::min(rows, (b + 1) * kRowBlock);
+    for (std::size_t i = b * kRowBlock; i < end; ++i) {
+      for (std::size_t q = offsets_[i]; q < offsets_[i + 1]; ++q) {
+        if (is_empty(history_[q])) continue;
+        kept_partner_[out] = partner_[q];
+        kept_history_[out] = history_[q];
+        ++out;
+      }
+      kept_offsets_[i + 1] = out;
+    }
+  }
 }
 
 void NeighborList::restore(Saved saved) {

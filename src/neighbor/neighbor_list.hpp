@@ -32,6 +32,14 @@ class NeighborList {
     std::size_t builds = 0;
   };
   Saved save() const { return {offsets_, partner_, history_, builds_}; }
+  /// The same, in place (no copies), valid until the next build.
+  struct SavedView {
+    const std::vector<std::size_t>& offsets;
+    const std::vector<std::uint32_t>& partner;
+    const std::vector<ContactHistory>& history;
+    std::size_t builds = 0;
+  };
+  SavedView view() const { return {offsets_, partner_, history_, builds_}; }
   /// Restores a saved list exactly (the transposed index is derived from it).
   void restore(Saved saved);
 
@@ -60,10 +68,14 @@ class NeighborList {
   std::size_t builds_ = 0;
   static constexpr std::size_t kRowBlock = 2048;            // rows per search task
   std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse
-  // The previous build's arrays, reused as the next build's output (capacity kept).
-  std::vector<std::size_t> spare_offsets_;
-  std::vector<std::uint32_t> spare_partner_;
-  std::vector<ContactHistory> spare_history_;
+  /// Copies the non-empty history entries of the current list into kept_* (by row).
+  void keep_touched_history();
+  std::vector<std::size_t> spare_offsets_;  // the next build's row offsets (capacity kept)
+  // The previous list's non-empty history during a build, in CSR form by its rows.
+  std::vector<std::size_t> kept_block_start_;
+  std::vector<std::size_t> kept_offsets_;
+  std::vector<std::uint32_t> kept_partner_;
+  std::vector<ContactHistory> kept_history_;
 };
 
 }  // namespace clod

@@ -169,11 +169,7 @@ void Simulation::rebuild() {
   reference_position_ = particles_.position;
   listed_count_ = particles_.size();
   pending_insertions_ = false;
-  const std::size_t pairs = neighbors_.pair_count();
-  pair_force_.resize(pairs);
-  pair_torque_j_.resize(pairs);
-  pair_rolling_j_.resize(pairs);
-  pair_active_.assign(pairs, 0);
+  pair_shares_.reset(particles_.size(), neighbors_.pair_count());
 }
 
 void Simulation::rebuild_tool_candidates(double particle_moved) {
@@ -206,59 +202,64 @@ void Simulation::compute_pair_forces(double history_dt) {
   row_force_.resize(n);
   row_torque_.resize(n);
   row_rolling_.resize(n);
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMinimum)
-  for (std::size_t i = 0; i < n; ++i) {
-    // The sums over i's own row, in row order: the reduce starts from them, so the result is
-    // the same as summing the stored pair outputs there, without reading them again.
-    Vec3 row_force, row_torque;
-    double row_rolling = 0.0;
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    const int mi = p.material[i];
-    for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
-      const std::uint32_t j = neighbors_.partner(k);
-      const PairParams& params = materials_.pair(mi, p.material[j]);
-      const Vec3 d = domain_.minimum_image(xi - p.position[j]);
-      const double dist2 = norm2(d);
-      const double rj = p.radius[j];
-      const double touch = ri + rj;
-      // Most listed pairs are within the skin but out of range: reject them on squared distance.
-      const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
-      if (dist2 >= reach * reach) {
-        if (history[k].bonded != 0.0) history[k] = ContactHistory{};
-        pair_active_[k] = 0;
-        continue;
+  const std::size_t blocks = pair_shares_.blocks();
+#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    pair_shares_.begin_block(b);
+    const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
+    for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
+      // The sums over i's own row, in row order: the reduce starts from them, so the result is
+      // the same as summing the stored pair outputs there, without reading them again.
+      Vec3 row_force, row_torque;
+      double row_rolling = 0.0;
+      const Vec3 xi = p.position[i];
+      const double ri = p.radius[i];
+      const int mi = p.material[i];
+      for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
+        const std::uint32_t j = neighbors_.partner(k);
+        const PairParams& params = materials_.pair(mi, p.material[j]);
+        const Vec3 d = domain_.minimum_image(xi - p.position[j]);
+        const double dist2 = norm2(d);
+        const double rj = p.radius[j];
+        const double touch = ri + rj;
+        // Most listed pairs are within the skin but out of range: reject them on squared distance.
+        const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
+        if (dist2 >= reach * reach) {
+          if (history[k].bonded != 0.0) history[k] = ContactHistory{};
+          pair_shares_.clear(k);
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        ContactInput c;
+        c.overlap = touch - dist;
+        c.normal = d * (1.0 / dist);
+        c.r_eff = ri * rj / touch;
+        c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        c.arm_i = ri - 0.5 * c.overlap;
+        c.arm_j = rj - 0.5 * c.overlap;
+        c.omega_i = p.angular_velocity[i];
+        c.omega_j = p.angular_velocity[j];
+        c.v_rel = p.velocity[i] - p.velocity[j] -
+                  cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
+        if (params.rolling == RollingModel::kEpsd) {
+          const double ii = p.inertia[i] + p.mass[i] * ri * ri;
+          const double ij = p.inertia[j] + p.mass[j] * rj * rj;
+          c.rolling_inertia = ii * ij / (ii + ij);
+        }
+        const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
+        if (!out.active) {
+          pair_shares_.clear(k);
+          continue;
+        }
+        pair_shares_.set(k, b, {out.force, out.torque_j, out.rolling_j});
+        row_force += out.force;
+        row_torque += out.torque_i;
+        row_rolling += out.rolling_i;
       }
-      const double dist = std::sqrt(dist2);
-      ContactInput c;
-      c.overlap = touch - dist;
-      c.normal = d * (1.0 / dist);
-      c.r_eff = ri * rj / touch;
-      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      c.arm_i = ri - 0.5 * c.overlap;
-      c.arm_j = rj - 0.5 * c.overlap;
-      c.omega_i = p.angular_velocity[i];
-      c.omega_j = p.angular_velocity[j];
-      c.v_rel = p.velocity[i] - p.velocity[j] -
-                cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
-      if (params.rolling == RollingModel::kEpsd) {
-        const double ii = p.inertia[i] + p.mass[i] * ri * ri;
-        const double ij = p.inertia[j] + p.mass[j] * rj * rj;
-        c.rolling_inertia = ii * ij / (ii + ij);
-      }
-      const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
-      pair_active_[k] = out.active ? 1 : 0;
-      if (!out.active) continue;
-      pair_force_[k] = out.force;
-      pair_torque_j_[k] = out.torque_j;
-      pair_rolling_j_[k] = out.rolling_j;
-      row_force += out.force;
-      row_torque += out.torque_i;
-      row_rolling += out.rolling_i;
+      row_force_[i] = row_force;
+      row_torque_[i] = row_torque;
+      row_rolling_[i] = row_rolling;
     }
-    row_force_[i] = row_force;
-    row_torque_[i] = row_torque;
-    row_rolling_[i] = row_rolling;
   }
 }
 
@@ -284,10 +285,11 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
       Vec3 f = row_force_[i], t = row_torque_[i];
       double rolling = row_rolling_[i];
       for (std::uint32_t k : neighbors_.incoming(i)) {
-        if (!pair_active_[k]) continue;
-        f -= pair_force_[k];
-        t += pair_torque_j_[k];
-        rolling += pair_rolling_j_[k];
+        const PairShares::Share* share = pair_shares_.find(k);
+        if (share == nullptr) continue;
+        f -= share->force;
+        t += share->torque_j;
+        rolling += share->rolling_j;
       }
       const double r = p.radius[i];
       for (std::size_t w = 0; w < walls; ++w) {
@@ -427,6 +429,22 @@ SimulationState Simulation::save_state() const {
   return state;
 }
 
+SimulationStateView Simulation::state_view() const {
+  SimulationStateView view{time_,
+                           step_,
+                           skin_,
+                           lost_,
+                           particles_,
+                           reference_position_,
+                           listed_count_,
+                           wall_history_,
+                           neighbors_.view(),
+                           {},
+                           mesh_contacts_.save()};
+  for (const ParticleFactory& f : factories_) view.factories.push_back(f.save());
+  return view;
+}
+
 bool Simulation::factories_finished() const {
   for (const ParticleFactory& f : factories_) {
     if (!f.finished()) return false;
@@ -523,11 +541,7 @@ void Simulation::restore_state(SimulationState state) {
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   r_min_ = smallest_radius();
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
-  const std::size_t pairs = neighbors_.pair_count();
-  pair_force_.assign(pairs, Vec3{});
-  pair_torque_j_.assign(pairs, Vec3{});
-  pair_rolling_j_.assign(pairs, 0.0);
-  pair_active_.assign(pairs, 0);
+  pair_shares_.reset(particles_.size(), neighbors_.pair_count());
   pending_insertions_ = false;
   initialized_ = true;
   start_energy_budget();  // anew: what entered before the checkpoint is not in it

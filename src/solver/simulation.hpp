@@ -18,6 +18,7 @@
 #include "particles/factory.hpp"
 #include "particles/particles.hpp"
 #include "solver/mesh_contacts.hpp"
+#include "solver/pair_shares.hpp"
 #include "solver/phase_timers.hpp"
 #include "solver/simulation_settings.hpp"
 
@@ -36,6 +37,23 @@ struct SimulationState {
   std::vector<ContactHistory> wall_history;
   NeighborList::Saved neighbors;
   std::vector<std::string> factories;  ///< ParticleFactory::save() of each factory
+  MeshContacts::Saved mesh_contacts;
+};
+
+/// The same state, read in place for writing a checkpoint: the particles and the neighbour list
+/// are the live ones, not copies (which would double a large run's memory at every checkpoint).
+/// The members have SimulationState's names, so that one writer serves both.
+struct SimulationStateView {
+  double time = 0.0;
+  std::int64_t step = 0;
+  double skin = 0.0;
+  std::size_t lost = 0;
+  const Particles& particles;
+  const std::vector<Vec3>& reference_position;
+  std::size_t listed_count = 0;
+  const std::vector<ContactHistory>& wall_history;
+  NeighborList::SavedView neighbors;
+  std::vector<std::string> factories;
   MeshContacts::Saved mesh_contacts;
 };
 
@@ -103,6 +121,8 @@ class Simulation {
   /// The evolving state (after initialize()), and its restoration into a simulation built
   /// from the same scene. Throws InputError if the state does not fit the scene.
   SimulationState save_state() const;
+  /// The state in place, valid until the simulation changes (for writing a checkpoint).
+  SimulationStateView state_view() const;
   void restore_state(SimulationState state);
 
   /// Number of particle-particle and particle-wall contacts acting now.
@@ -162,11 +182,10 @@ class Simulation {
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
   std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
-  std::vector<Vec3> pair_force_, pair_torque_j_;      // per neighbour pair (the j side's share)
-  std::vector<Vec3> row_force_, row_torque_;          // per particle: the sums over its own row
-  std::vector<double> pair_rolling_j_, row_rolling_;  // dry rolling resistance (N m), likewise
-  std::vector<std::uint8_t> pair_active_;             // per neighbour pair: outputs valid this step
-  double cohesive_gap_bound_ = 0.0;                   // largest JKR range of any pair (m)
+  PairShares pair_shares_;                    // the j side's share of each acting pair
+  std::vector<Vec3> row_force_, row_torque_;  // per particle: the sums over its own row
+  std::vector<double> row_rolling_;           // dry rolling resistance (N m), likewise
+  double cohesive_gap_bound_ = 0.0;           // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).

@@ -125,5 +125,54 @@ TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   EXPECT_GT(checked, 100u);
 }
 
+TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
+  // Only non-empty histories are carried to the next build. Mark every third pair (by its
+  // particles' identities), drop every tenth particle and renumber the rest: the marked pairs
+  // of surviving particles keep their marks, seen from the right side; no other pair has one.
+  Domain d;
+  const Cloud c = random_cloud(600, {true, {0, 0, 0}, {0.01, 0.01, 0.01}, {}}, 17);
+  const std::size_t n = c.x.size();
+  NeighborList list;
+  list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, {});
+  auto marked = [](std::size_t a, std::size_t b) { return (a * 7 + b * 13) % 3 == 0; };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      const std::size_t j = list.partner(k);
+      if (marked(std::min(i, j), std::max(i, j)))
+        list.history()[k] = {{static_cast<double>(i) + 1, static_cast<double>(j) + 1, 0}, {}, 1.0};
+    }
+  std::vector<std::size_t> old_slot;
+  Cloud kept;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (s % 10 == 3) continue;
+    old_slot.push_back(s);
+    kept.x.push_back(c.x[s]);
+    kept.r.push_back(c.r[s]);
+  }
+  std::reverse(old_slot.begin(), old_slot.end());
+  std::reverse(kept.x.begin(), kept.x.end());
+  std::reverse(kept.r.begin(), kept.r.end());
+  list.build(kept.x, kept.r, d, 0.2e-3, 2.6e-3, old_slot);
+  std::size_t carried = 0, empty = 0;
+  for (std::size_t i = 0; i < kept.x.size(); ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      const std::size_t oi = old_slot[i], oj = old_slot[list.partner(k)];
+      const ContactHistory& h = list.history()[k];
+      if (!marked(std::min(oi, oj), std::max(oi, oj))) {
+        EXPECT_TRUE(is_empty(h)) << oi << " " << oj;
+        ++empty;
+        continue;
+      }
+      // Written from the lower old slot's side as (lo + 1, hi + 1); seen from oi's side now.
+      const double sign = oi < oj ? 1.0 : -1.0;
+      EXPECT_EQ(h.tangential.x, sign * static_cast<double>(std::min(oi, oj) + 1));
+      EXPECT_EQ(h.tangential.y, sign * static_cast<double>(std::max(oi, oj) + 1));
+      EXPECT_EQ(h.bonded, 1.0);
+      ++carried;
+    }
+  EXPECT_GT(carried, 100u);
+  EXPECT_GT(empty, 200u);
+}
+
 }  // namespace
 }  // namespace clod

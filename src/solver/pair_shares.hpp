@@ -1,0 +1,71 @@
+#pragma once
+// The second particle's share of each pair force, from the pair loop to the reduce.
+//
+// The pair loop evaluates each listed pair once, in the row of its first particle i, and adds
+// i's share to i's row sums; j's share (the force, j's torque and j's dry rolling resistance)
+// waits here until the reduce gathers it in j's fixed order. Most listed pairs are in the skin
+// and out of range, so shares are stored only for the pairs that act: packed per block of
+// kRows rows, with one 4-byte handle per listed pair. (A share per listed pair, as before, was
+// 57 bytes for every pair, most of them never read.) Blocks are fixed, so the handles, and the
+// results, are the same whatever the thread count.
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "math/vec3.hpp"
+
+namespace clod {
+
+class PairShares {
+ public:
+  struct Share {
+    Vec3 force;              ///< on i (j gets -force)
+    Vec3 torque_j;           ///< on j
+    double rolling_j = 0.0;  ///< dry rolling resistance on j (N m)
+  };
+  static constexpr std::size_t kRows = 256;  ///< rows per block (the pair loop's task)
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  /// Sizes for a list of `rows` rows and `pairs` pairs, every pair without a share.
+  void reset(std::size_t rows, std::size_t pairs) {
+    handle_.assign(pairs, kNone);
+    const std::size_t blocks = (rows + kRows - 1) / kRows;
+    block_.resize(blocks);  // a block's buffer keeps its capacity from step to step
+    unsigned block_bits = 1;
+    while (block_bits < 31 && (std::size_t{1} << block_bits) < blocks) ++block_bits;
+    local_bits_ = 32 - block_bits;
+  }
+  std::size_t blocks() const { return block_.size(); }
+
+  /// Empties block b before its rows are evaluated again.
+  void begin_block(std::size_t block) { block_[block].clear(); }
+  /// Pair `pair`, in a row of block `block`, has this share.
+  void set(std::size_t pair, std::size_t block, const Share& share) {
+    std::vector<Share>& shares = block_[block];
+    // The last index is left out so that no handle can equal kNone.
+    if (shares.size() + 1 >= std::size_t{1} << local_bits_) {
+      throw std::length_error("more than " + std::to_string((std::size_t{1} << local_bits_) - 2) +
+                              " acting pairs in " + std::to_string(kRows) +
+                              " particles' rows (a share handle has 32 bits)");
+    }
+    handle_[pair] = static_cast<std::uint32_t>(block << local_bits_ | shares.size());
+    shares.push_back(share);
+  }
+  /// Pair `pair` does not act this step.
+  void clear(std::size_t pair) { handle_[pair] = kNone; }
+  /// Its share, or nullptr when it did not act.
+  const Share* find(std::size_t pair) const {
+    const std::uint32_t h = handle_[pair];
+    if (h == kNone) return nullptr;
+    return &block_[h >> local_bits_][h & ((std::uint32_t{1} << local_bits_) - 1)];
+  }
+
+ private:
+  std::vector<std::uint32_t> handle_;      // per listed pair: block << local_bits_ | index
+  std::vector<std::vector<Share>> block_;  // per block of kRows rows: its acting pairs' shares
+  unsigned local_bits_ = 31;
+};
+
+}  // namespace clod
