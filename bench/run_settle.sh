@@ -25,7 +25,9 @@ BED="${BED:-own}"
 PY=/usr/bin/python3
 MPI="mpirun --allow-run-as-root --bind-to core"
 declare -A EXE=([lig]=liggghts [lmp]=lmp) EXT=([lig]=liggghts [lmp]=lammps)
-declare -A RX=([10000]=1 [50000]=5 [200000]=5) RY=([10000]=1 [50000]=1 [200000]=4)
+# Tilings of the 10k bed (120 x 30 mm): 1M is 1.2 x 0.3 m, for the scaling table (NS="... 1000000").
+declare -A RX=([10000]=1 [50000]=5 [200000]=5 [500000]=10 [1000000]=10)
+declare -A RY=([10000]=1 [50000]=1 [200000]=4 [500000]=5 [1000000]=10)
 # Each code's own bed differs in contacts per particle (each contact law packs its own bed), so
 # the speeds compare codes doing different work; BED=lig gives all three the same particles, in
 # a folder of its own.
@@ -36,7 +38,7 @@ lig) W="$WORK/settle-ligbed" ;;
 esac
 
 die() { echo "run_settle: $*" >&2; exit 1; }
-for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4)"; done
+for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4), 500000 (10x5), 1000000 (10x10)"; done
 
 # --- Clod for this CPU: -march=native is opt-in (CLOD_NATIVE), and a benchmark opts in ------
 native_clod() {
