@@ -76,6 +76,7 @@ add_library(clod_app STATIC
   app/cmd_holeform.cpp
   app/cmd_report.cpp
   app/validate_kinds.cpp
+  app/process_memory.cpp
 )
 target_compile_definitions(clod_app PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(clod_app PUBLIC clod_io clod_geometry clod_analysis clod_mbd clod_holeform CLI11::CLI11)

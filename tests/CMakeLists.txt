@@ -64,6 +64,7 @@ clod_test(app_tests
   app/docs_keys_test.cpp
   app/validate_kinds_test.cpp
   app/file_defaults_test.cpp
+  app/process_memory_test.cpp
 )
 target_link_libraries(app_tests PRIVATE clod_app)
 add_dependencies(app_tests clod)

@@ -16,6 +16,7 @@
 #include "app/commands.hpp"
 #include "app/creep_monitor.hpp"
 #include "app/mechanism_run.hpp"
+#include "app/process_memory.hpp"
 #include "app/progress.hpp"
 #include "app/validate_kinds.hpp"
 #include "io/atomic_file.hpp"
@@ -360,6 +361,10 @@ void run_scene(const RunOptions& o) {
                       {"timed_seconds", timed},
                       {"particle_steps_per_second",
                        timed > 0 ? n * static_cast<double>(timed_steps) / timed : 0.0}};
+  // Written after the final checkpoint, so the peak includes it.
+  const std::uint64_t peak = peak_resident_bytes();
+  record["memory"] = {{"peak_rss_bytes", peak},
+                      {"peak_rss_bytes_per_particle", n > 0 ? static_cast<double>(peak) / n : 0.0}};
   writer.write_run_json(record);
 
   std::printf("clod run: %s\n", scene.file.c_str());

@@ -48,6 +48,9 @@ TEST(RunCommand, HeadOnGlassSceneRunsAsWritten) {
   EXPECT_TRUE(record.contains("clod_version"));
   EXPECT_TRUE(record["phase_seconds"].contains("pair_forces"));
   EXPECT_GT(record["rayleigh_time"].get<double>(), 0.0);
+  // The process's peak memory: more than the binary alone, far less than a large run.
+  EXPECT_GT(record["memory"]["peak_rss_bytes"].get<double>(), 1e6);
+  EXPECT_LT(record["memory"]["peak_rss_bytes"].get<double>(), 1e9);
   const std::string csv = read(out / "particles.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), kParticleCsvHeader);
   // 201 frames x 2 particles + header
