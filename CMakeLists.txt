@@ -14,6 +14,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CLOD_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(CLOD_TESTS "Build the test suite" ON)
 option(CLOD_WITH_DOE "Build the design-of-experiments module" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for the whole build, tests included
+# (scripts/sanitize: a Debug build in build-sanitize). -O1 keeps the suite's runs short enough;
+# no recovery, so that the first finding fails its test instead of scrolling past.
+option(CLOD_SANITIZE "Build with -fsanitize=address,undefined (use with CMAKE_BUILD_TYPE=Debug)"
+       OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -25,6 +30,12 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   if(CLOD_NATIVE)
     add_compile_options(-march=native)
   endif()
+endif()
+
+if(CLOD_SANITIZE)
+  set(CLOD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(${CLOD_SANITIZE_FLAGS} -fno-omit-frame-pointer -O1)
+  add_link_options(${CLOD_SANITIZE_FLAGS})
 endif()
 
 find_package(OpenMP REQUIRED)

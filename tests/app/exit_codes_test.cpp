@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/sanitizer.hpp"
+
 namespace fs = std::filesystem;
 
 namespace clod {
@@ -175,6 +177,12 @@ particles:
 }
 
 TEST_F(ExitCodes, OutOfMemoryIs4WithoutStdBadAlloc) {
+  if (test::kAddressSanitizer) {
+    // Its shadow memory needs terabytes of address space, which ulimit -v refuses, and a failed
+    // new ends the program with a report instead of throwing std::bad_alloc: the path under
+    // test does not exist in that build.
+    GTEST_SKIP() << "not under AddressSanitizer";
+  }
   // 5 x 10^6 funnel cells (10^7 triangles, the most a shape may have) need about 250 MB; the
   // address space is limited to 200 MB.
   const Result r = clod("shape funnel --segments 1000 --rings 5000 --out " + path("f.stl"),

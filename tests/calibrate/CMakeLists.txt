@@ -15,7 +15,8 @@ add_executable(calibrate_tests
   pipeline_test.cpp
 )
 target_link_libraries(calibrate_tests PRIVATE clod_calibrate GTest::gtest_main)
-target_include_directories(calibrate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(calibrate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(calibrate_tests PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    CLOD_BINARY="$<TARGET_FILE:clod>")
 add_dependencies(calibrate_tests clod)

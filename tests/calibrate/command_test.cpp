@@ -13,6 +13,7 @@
 #include <regex>
 #include <string>
 
+#include "support/sanitizer.hpp"
 #include "test_files.hpp"
 
 namespace fs = std::filesystem;
@@ -132,8 +133,17 @@ TEST_F(CalibrateCommand, SameCalibrationOnTwoMpiRanks) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   ASSERT_EQ(first_->code, 0) << first_->out;
   const fs::path mpi = *dir_ / "mpi";
-  const Result r = calibrate(*dir_, tiny() + " --out " + mpi.string() + " --jobs 1 --no-figures",
-                             "mpirun --allow-run-as-root --oversubscribe -n 2 ");
+  std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -n 2 ";
+  if (test::kAddressSanitizer) {
+    // OpenMPI leaks in MPI_Init and MPI_Finalize, in any program (openmpi_leaks.supp says how
+    // that was shown); the full stacks of the slow unwinder reach its libraries.
+    mpirun =
+        "ASAN_OPTIONS=\"$ASAN_OPTIONS:fast_unwind_on_malloc=0\" LSAN_OPTIONS=\"$LSAN_OPTIONS:" +
+        std::string("suppressions=") + CLOD_SOURCE_DIR + "/tests/calibrate/openmpi_leaks.supp\" " +
+        mpirun;
+  }
+  const Result r =
+      calibrate(*dir_, tiny() + " --out " + mpi.string() + " --jobs 1 --no-figures", mpirun);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("[rank 1] [screening 02/08]"), std::string::npos) << r.out;
   // Rank r ran the points with (number - 1) % 2 == r.
