@@ -252,7 +252,10 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open the checkpoint (check the path)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  std::string bytes = buffer.str();
+  return parse_checkpoint(buffer.str(), path);
+}
+
+LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path) {
   constexpr std::size_t kDigest = 16;  // hex digits of the FNV-1a 64 payload digest
   if (bytes.size() < sizeof kMagic + kDigest ||
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {

@@ -34,4 +34,7 @@ struct LoadedCheckpoint {
 /// Reads a checkpoint; throws InputError naming the file and the problem.
 LoadedCheckpoint read_checkpoint(const std::string& path);
 
+/// The same from the file's bytes; `path` names them in messages.
+LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path);
+
 }  // namespace clod

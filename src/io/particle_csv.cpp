@@ -45,6 +45,10 @@ std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path) {
   }
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the particle CSV file");
+  return parse_particle_csv_last_time(in, path);
+}
+
+std::vector<CsvParticle> parse_particle_csv_last_time(std::istream& in, const std::string& path) {
   std::string line;
   if (!std::getline(in, line))
     throw SceneError(path + ":1: the file is empty; expected the header " +

@@ -28,6 +28,9 @@ struct CsvParticle {
 /// Rows of the last time in the file. Throws SceneError naming file, line and column.
 std::vector<CsvParticle> read_particle_csv_last_time(const std::string& path);
 
+/// The same from a stream; `path` names it in messages.
+std::vector<CsvParticle> parse_particle_csv_last_time(std::istream& in, const std::string& path);
+
 /// Appends one frame of rows (no header).
 /// Appends one frame; with `box_min`/`box_max` only the particles whose centre lies inside.
 void write_particle_csv_frame(std::ostream& out, double time, const Particles& particles,
