@@ -11,6 +11,7 @@
 #include <string>
 
 #include "analysis/bulk_density.hpp"
+#include "io/json_text.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
 #include "io/scene_spec.hpp"
@@ -76,7 +77,7 @@ void run_density(const DensityArgs& a) {
         {"sample_min", {d.sample_min.x, d.sample_min.y, d.sample_min.z}},
         {"sample_max", {d.sample_max.x, d.sample_max.y, d.sample_max.z}},
         {"spheres", d.spheres}};
-    std::cout << j.dump(2) << '\n';
+    std::cout << json_text(j, 2) << '\n';
     return;
   }
   char line[256];

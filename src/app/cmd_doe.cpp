@@ -31,6 +31,7 @@
 #include "doe/reduction.hpp"
 #include "doe/report.hpp"
 #include "doe/screening.hpp"
+#include "io/json_text.hpp"
 
 namespace {
 
@@ -271,7 +272,7 @@ void run_analyze(const AnalyzeArgs& args) {
 
   if (args.json) {
     const auto j = analysis_json(final_model, levels, search ? &search->solutions : nullptr);
-    std::cout << j.dump(2) << '\n';
+    std::cout << clod::json_text(j, 2) << '\n';
     return;
   }
   if (args.csv) {

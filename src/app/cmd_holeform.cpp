@@ -29,6 +29,7 @@
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
 #include "io/scene_spec.hpp"
@@ -264,10 +265,10 @@ void run_holeform(const HoleformArgs& a) {
       run_clod((dir / "pass.yaml").string(), dir, threads, dir / "run.log");
     }
     nlohmann::json m = measure_pass(dir.string(), *device, x, device_layout);
-    write_file_atomically(dir / "metrics.json", m.dump(2) + "\n");
+    write_file_atomically(dir / "metrics.json", json_text(m, 2) + "\n");
     all["devices"][device->name] = m;
   }
-  write_file_atomically(out / "metrics.json", all.dump(2) + "\n");
+  write_file_atomically(out / "metrics.json", json_text(all, 2) + "\n");
   const std::string table = comparison_table(all["devices"]);
   write_file_atomically(out / "comparison.md", table);
   std::printf("\n%s\n", table.c_str());

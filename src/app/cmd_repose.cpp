@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "analysis/repose_angle.hpp"
+#include "io/json_text.hpp"
 #include "io/particle_csv.hpp"
 #include "io/scene_error.hpp"
 
@@ -190,7 +191,7 @@ void write_plot(const Pile& pile, const ReposeResult& r, const ReposeOptions& o,
       fs::temp_directory_path() / ("clod_repose_" + std::to_string(::getpid()) + "_profiles.json");
   {
     std::ofstream out(data);
-    out << plot_json(pile, r, o).dump();
+    out << json_text(plot_json(pile, r, o));
     if (!out) throw SceneError(data.string() + ": cannot write the plot data");
   }
   const std::string command = shell_quote(python_interpreter()) + " " + shell_quote(script) + " " +
@@ -213,7 +214,7 @@ void run_repose(const ReposeArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j = summary_json(pile, r, o);
     if (!a.plot.empty()) j["plot"] = a.plot;
-    std::cout << j.dump(2) << '\n';
+    std::cout << json_text(j, 2) << '\n';
   } else {
     print_table(pile, r);
     if (!a.plot.empty()) std::cout << "picture: " << a.plot << '\n';

@@ -10,6 +10,7 @@
 
 #include "calibrate/scene_keys.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
@@ -82,7 +83,7 @@ std::optional<PointRecord> read_record(const fs::path& dir) {
 }
 
 void write_record(const fs::path& dir, const PointRecord& r) {
-  write_file_atomically(dir / "point.json", r.to_json().dump(2) + "\n");
+  write_file_atomically(dir / "point.json", json_text(r.to_json(), 2) + "\n");
 }
 
 enum class Action { skip, remeasure, run };

@@ -14,6 +14,7 @@
 #include "doe/error.hpp"
 #include "doe/report.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
 #include "io/scene_error.hpp"
 
 namespace fs = std::filesystem;
@@ -173,7 +174,7 @@ void Stages::surface(CalibrationState& s, json& recorded) {
   mpi_.barrier();
   if (mpi_.rank() == 0) {
     recorded["rsm"] = inputs;
-    write_file_atomically(o_.out / "plan.json", recorded.dump(2) + "\n");
+    write_file_atomically(o_.out / "plan.json", json_text(recorded, 2) + "\n");
   }
   say0("response surface: " + s.surface_plan->design.kind + ", " +
        std::to_string(s.surface_plan->points.size()) + " runs");
@@ -195,12 +196,12 @@ void Stages::confirmation(CalibrationState& s) {
 void Stages::finish(CalibrationState& s) {
   s.info.finished = utc_now();
   if (mpi_.rank() != 0) return;
-  write_file_atomically(o_.out / "calibration.json", calibration_json(s).dump(2) + "\n");
+  write_file_atomically(o_.out / "calibration.json", json_text(calibration_json(s), 2) + "\n");
   if (o_.figures) {
     s.figures =
         draw_figures(o_.out, o_.exe, c_.measure, s.confirmation && s.confirmation->ok, s.notes);
     // The figures are part of the record too.
-    write_file_atomically(o_.out / "calibration.json", calibration_json(s).dump(2) + "\n");
+    write_file_atomically(o_.out / "calibration.json", json_text(calibration_json(s), 2) + "\n");
   }
   const std::string md = report_markdown(s);
   write_file_atomically(o_.out / "report.md", md);
@@ -221,7 +222,7 @@ CalibrationState Stages::run() {
   if (mpi_.rank() == 0) {
     fs::create_directories(o_.out);
     recorded["screening"] = screening_inputs(c_);
-    write_file_atomically(o_.out / "plan.json", recorded.dump(2) + "\n");
+    write_file_atomically(o_.out / "plan.json", json_text(recorded, 2) + "\n");
     write_file_atomically(o_.out / "calibration.yaml", c_.text);
     write_file_atomically(o_.out / "base-scene.yaml", c_.scene_text);
   }

@@ -7,6 +7,7 @@
 #include "doe/central_composite.hpp"
 #include "doe/plackett_burman.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
 
 namespace clod::calibrate {
 
@@ -180,7 +181,7 @@ std::vector<std::string> json_differences(const nlohmann::ordered_json& before,
                                           const std::string& path) {
   std::vector<std::string> out;
   auto show = [](const nlohmann::ordered_json& j) {
-    return j.is_null() ? std::string("(none)") : j.dump();
+    return j.is_null() ? std::string("(none)") : json_text(j);
   };
   if (before.is_object() && now.is_object()) {
     for (const auto& [key, value] : now.items()) {

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
 #include "io/particle_csv.hpp"
 
 namespace clod {
@@ -105,7 +106,7 @@ void RunWriter::write_section(const Simulation& simulation) {
 }
 
 void RunWriter::write_run_json(const nlohmann::json& record) const {
-  write_file_atomically(dir_ / "run.json", record.dump(2) + "\n");
+  write_file_atomically(dir_ / "run.json", json_text(record, 2) + "\n");
 }
 
 }  // namespace clod

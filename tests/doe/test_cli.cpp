@@ -184,6 +184,22 @@ TEST(Cli, AnalyzeReadsActualLevelsFromActualColumns) {
   std::remove(path.c_str());
 }
 
+TEST(Cli, AnalyzeAsJsonOfColumnsNamedInLatin1) {
+  // Found by fuzz/doe_table.cpp: a factor named in Latin-1 (0xB0, the degree sign) made the JSON
+  // writer throw, and analyze end with an internal error. Such bytes are written as U+FFFD.
+  const std::string path = temp_path("latin1.csv");
+  {
+    std::ofstream f(path);
+    f << "T\xb0,X2,y\n-1,-1,2\n1,-1,5\n-1,1,4\n1,1,7\n0,0,4.4\n";
+  }
+  const Result r =
+      run({"doe", "analyze", path, "--factors", "T\xb0,X2", "--response", "y", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["coefficients"].contains("T\xef\xbf\xbd")) << r.out;
+  std::remove(path.c_str());
+}
+
 TEST(Cli, DesignWritesCsvWithActualColumns) {
   const std::string out = temp_path("ccd.csv");
   Result r = run({"doe", "design", "ccd", "--factors", "X2,X3,X5,X7", "--center", "6", "--levels",

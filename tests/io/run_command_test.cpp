@@ -88,6 +88,23 @@ TEST(RunCommand, BadSceneExitsBeforeWritingAnything) {
   fs::remove_all(dir);
 }
 
+TEST(RunCommand, SceneNamedInLatin1WritesItsRunJson) {
+  // A file name may hold any byte on Linux: the JSON writer threw on 0xE9 (Latin-1 e-acute) in
+  // run.json's scene_file, and the finished run ended with an internal error. It is written as
+  // U+FFFD.
+  const fs::path dir = scratch("latin1");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "sc\xe9ne.yaml";
+  fs::copy_file(fs::path(CLOD_SOURCE_DIR) / "scenes/examples/head_on_glass.yaml", scene);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(
+      run("'" + scene.string() + "' --out " + out.string() + " --set simulation.end_time=1e-6"), 0);
+  const nlohmann::json record = nlohmann::json::parse(read(out / "run.json"));
+  EXPECT_NE(record["scene_file"].get<std::string>().find("sc\xef\xbf\xbdne.yaml"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace clod
 
