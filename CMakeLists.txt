@@ -19,6 +19,9 @@ option(CLOD_WITH_DOE "Build the design-of-experiments module" ON)
 # no recovery, so that the first finding fails its test instead of scrolling past.
 option(CLOD_SANITIZE "Build with -fsanitize=address,undefined (use with CMAKE_BUILD_TYPE=Debug)"
        OFF)
+# libFuzzer executables for the readers of the user's files (fuzz/, scripts/fuzz). Clang only;
+# the normal suite replays their corpora with any compiler.
+option(CLOD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -36,6 +39,17 @@ if(CLOD_SANITIZE)
   set(CLOD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
   add_compile_options(${CLOD_SANITIZE_FLAGS} -fno-omit-frame-pointer -O1)
   add_link_options(${CLOD_SANITIZE_FLAGS})
+endif()
+if(CLOD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CLOD_FUZZ needs clang (libFuzzer): configure with CXX=clang++, as "
+                        "scripts/fuzz does")
+  endif()
+  # Coverage feedback for libFuzzer in every library, and the sanitizers, so that a silent
+  # fault (an overflow, a read past a buffer) is a finding too.
+  set(CLOD_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_compile_options(${CLOD_FUZZ_FLAGS} -fno-omit-frame-pointer -O1)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(OpenMP REQUIRED)
@@ -62,6 +76,12 @@ file(RELATIVE_PATH CLOD_BIN_TO_TOOLS "/${CMAKE_INSTALL_BINDIR}"
      "/${CMAKE_INSTALL_DATADIR}/clod/tools")
 
 add_subdirectory(src)
+if(CLOD_FUZZ)
+  enable_testing()  # each fuzzer replays its corpus under ctest, with or without CLOD_TESTS
+endif()
+if(CLOD_TESTS OR CLOD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # cmake --install build --prefix DIR: DIR/bin/clod, its helpers in DIR/share/clod/tools, the
 # example scenes in DIR/share/clod/scenes, README and docs/ in DIR/share/doc/clod.

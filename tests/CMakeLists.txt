@@ -88,3 +88,9 @@ if(TARGET clod_mbd)
   target_link_libraries(mbd_tests PRIVATE clod_mbd clod_holeform)
   add_dependencies(mbd_tests clod)
 endif()
+
+# The fuzz targets' corpora replayed through their readers (fuzz/, docs in fuzz/README.md).
+clod_test(fuzz_tests
+  fuzz/corpus_replay_test.cpp
+)
+target_link_libraries(fuzz_tests PRIVATE clod_fuzz_harness)
