@@ -24,12 +24,15 @@ target_link_libraries(clod_engine PUBLIC OpenMP::OpenMP_CXX clod_geometry)
 add_library(clod_io STATIC
   io/scene_error.cpp
   io/yaml_reader.cpp
+  io/key_table.cpp
+  io/scene_key_tables.cpp
   io/scene_loader.cpp
   io/scene_builder.cpp
   io/scene_limits.cpp
   io/particle_csv.cpp
   io/atomic_file.cpp
   io/vtk_writer.cpp
+  io/output_folder.cpp
   io/run_writer.cpp
   io/checkpoint.cpp
   io/mesh_builder.cpp
@@ -51,6 +54,7 @@ add_subdirectory(mbd)
 add_library(clod_holeform STATIC
   holeform/seeder.cpp
   holeform/experiment.cpp
+  holeform/experiment_keys.cpp
   holeform/devices.cpp
   holeform/bed_scene.cpp
   holeform/pass_scene.cpp
@@ -71,6 +75,7 @@ add_library(clod_app STATIC
   app/mechanism_run.cpp
   app/cmd_holeform.cpp
   app/cmd_report.cpp
+  app/validate_kinds.cpp
 )
 target_compile_definitions(clod_app PRIVATE CLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(clod_app PUBLIC clod_io clod_geometry clod_analysis clod_mbd clod_holeform CLI11::CLI11)

@@ -19,6 +19,7 @@
 #include "particles/particles.hpp"
 #include "solver/mesh_contacts.hpp"
 #include "solver/phase_timers.hpp"
+#include "solver/simulation_settings.hpp"
 
 namespace clod {
 
@@ -41,26 +42,6 @@ struct SimulationState {
 /// Force and torque on a tool, the torque about its reference point.
 struct Wrench {
   Vec3 force, torque;
-};
-
-struct SimulationSettings {
-  double time_step = 1e-6;    ///< s
-  Vec3 gravity{0, 0, -9.81};  ///< m/s^2
-  double skin = 0.0;          ///< neighbour skin (m); 0 = adaptive, 20-100 % of the smallest radius
-  int sort_every = 20;        ///< spatially sort particles every this many rebuilds
-  /// A particle that moves more than this fraction of its radius in one step stops the run: its
-  /// contacts cannot be resolved and it can pass through particles and thin tool walls. 0 = off.
-  double max_step_motion = 0.5;
-  /// The run stops once the kinetic energy exceeds this many times all the energy that entered
-  /// (initial kinetic and elastic energy, an allowance for cohesion, gravity's and the tools'
-  /// work, inserted particles): only an unstable integration gets there. 0 = off, the default
-  /// here because code that writes velocities through particles() puts in energy the budget
-  /// cannot see; scenes turn it on (simulation.max_energy_gain, SimulationSpec).
-  double max_energy_gain = 0.0;
-  /// Until relax_time (s) every particle's speed is capped at relax_speed (m/s) and its spin at
-  /// relax_speed / radius, so that deep initial overlaps come apart slowly. 0 = no relaxation.
-  double relax_time = 0.0;
-  double relax_speed = 0.0;
 };
 
 class Simulation {
@@ -91,6 +72,7 @@ class Simulation {
   /// Force and torque the particles exert on mesh m this step.
   Wrench mesh_wrench(std::size_t m) const;
   std::size_t active_mesh_contacts() const { return mesh_contacts_.active_contacts(); }
+  const MeshContacts& mesh_contacts() const { return mesh_contacts_; }
   /// True when every factory has inserted all its particles.
   bool factories_finished() const;
 
@@ -114,6 +96,9 @@ class Simulation {
   const PhaseTimers& timers() const { return timers_; }
   PhaseTimers& timers() { return timers_; }
   std::size_t lost_particles() const { return lost_; }
+  /// Searches of the tools' candidates alone, without the particle list (since this process
+  /// started: not in a checkpoint).
+  std::size_t tool_rebuilds() const { return tool_rebuilds_; }
 
   /// The evolving state (after initialize()), and its restoration into a simulation built
   /// from the same scene. Throws InputError if the state does not fit the scene.
@@ -130,6 +115,8 @@ class Simulation {
 
  private:
   void rebuild();
+  /// Searches only the tools' candidate triangles again, when only a tool moved far enough.
+  void rebuild_tool_candidates(double particle_moved);
   /// The skin for the next list when the scene sets none: long enough for about eight steps
   /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
   double adaptive_skin() const;
@@ -170,6 +157,7 @@ class Simulation {
   bool initialized_ = false;
   bool pending_insertions_ = false;
   std::size_t lost_ = 0;
+  std::size_t tool_rebuilds_ = 0;
   std::vector<Vec3> reference_position_;      // positions at the last rebuild
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
