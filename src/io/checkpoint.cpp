@@ -292,6 +292,10 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
     buffer << in.rdbuf();
     bytes = buffer.str();
   }
+  return parse_checkpoint(std::move(bytes), path);
+}
+
+LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path) {
   constexpr std::size_t kDigest = 16;  // hex digits of the FNV-1a 64 payload digest
   if (bytes.size() < sizeof kMagic + kDigest ||
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
