@@ -6,6 +6,19 @@ namespace clod {
 
 namespace {
 
+/// Resizes a buffer whose contents are about to be overwritten. When it must grow, the old
+/// storage is released before the new is touched (a plain resize copies the old into the new,
+/// and holds both: the peak memory of a long run), and it grows by a quarter more than asked,
+/// so that a slowly densifying bed does not reallocate at every build.
+template <class T>
+void regrow(std::vector<T>& v, std::size_t size) {
+  if (size > v.capacity()) {
+    v.clear();
+    v.reserve(size + size / 4);
+  }
+  v.resize(size);
+}
+
 /// Calls visit(j) for every candidate partner j > i within range of particle i.
 template <class Visit>
 void for_each_partner(std::size_t i, std::span<const Vec3> positions,
@@ -70,8 +83,8 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   const bool have_old = !partner_.empty() && old_slot.size() == n;
   if (have_old) keep_touched_history();
 
-  partner_.resize(offsets[n]);
-  history_.resize(offsets[n]);
+  regrow(partner_, offsets[n]);
+  regrow(history_, offsets[n]);
 #pragma omp parallel for schedule(dynamic, 1) if (n > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::vector<std::uint32_t>& found = block_partners_[b];
@@ -116,8 +129,8 @@ void NeighborList::keep_touched_history() {
   }
   for (std::size_t b = 0; b < blocks; ++b) kept_block_start_[b + 1] += kept_block_start_[b];
   kept_offsets_.resize(rows + 1);
-  kept_partner_.resize(kept_block_start_[blocks]);
-  kept_history_.resize(kept_block_start_[blocks]);
+  regrow(kept_partner_, kept_block_start_[blocks]);
+  regrow(kept_history_, kept_block_start_[blocks]);
   kept_offsets_[0] = 0;
 #pragma omp parallel for schedule(static) if (rows > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -148,7 +161,7 @@ void NeighborList::build_incoming(std::size_t n) {
   incoming_offsets_.assign(n + 1, 0);
   for (std::uint32_t j : partner_) ++incoming_offsets_[j + 1];
   for (std::size_t j = 0; j < n; ++j) incoming_offsets_[j + 1] += incoming_offsets_[j];
-  incoming_pair_.resize(partner_.size());
+  regrow(incoming_pair_, partner_.size());
   std::vector<std::size_t>& fill = spare_offsets_;  // free until the next build
   fill.assign(incoming_offsets_.begin(), incoming_offsets_.end() - 1);
   for (std::size_t k = 0; k < partner_.size(); ++k) {

@@ -30,6 +30,10 @@ class PairShares {
 
   /// Sizes for a list of `rows` rows and `pairs` pairs, every pair without a share.
   void reset(std::size_t rows, std::size_t pairs) {
+    if (pairs > handle_.capacity()) {  // release before growing: never hold two at once
+      handle_.clear();
+      handle_.reserve(pairs + pairs / 4);
+    }
     handle_.assign(pairs, kNone);
     const std::size_t blocks = (rows + kRows - 1) / kRows;
     block_.resize(blocks);  // a block's buffer keeps its capacity from step to step
@@ -40,10 +44,10 @@ class PairShares {
   std::size_t blocks() const { return block_.size(); }
 
   /// Empties block b before its rows are evaluated again.
-  void begin_block(std::size_t block) { block_[block].clear(); }
+  void begin_block(std::size_t block) { block_[block].shares.clear(); }
   /// Pair `pair`, in a row of block `block`, has this share.
   void set(std::size_t pair, std::size_t block, const Share& share) {
-    std::vector<Share>& shares = block_[block];
+    std::vector<Share>& shares = block_[block].shares;
     // The last index is left out so that no handle can equal kNone.
     if (shares.size() + 1 >= std::size_t{1} << local_bits_) {
       throw std::length_error("more than " + std::to_string((std::size_t{1} << local_bits_) - 2) +
@@ -59,12 +63,17 @@ class PairShares {
   const Share* find(std::size_t pair) const {
     const std::uint32_t h = handle_[pair];
     if (h == kNone) return nullptr;
-    return &block_[h >> local_bits_][h & ((std::uint32_t{1} << local_bits_) - 1)];
+    return &block_[h >> local_bits_].shares[h & ((std::uint32_t{1} << local_bits_) - 1)];
   }
 
  private:
-  std::vector<std::uint32_t> handle_;      // per listed pair: block << local_bits_ | index
-  std::vector<std::vector<Share>> block_;  // per block of kRows rows: its acting pairs' shares
+  // One block's shares, each on its own cache line: two threads filling neighbouring blocks
+  // would otherwise write the same line at every push_back (false sharing).
+  struct alignas(64) Block {
+    std::vector<Share> shares;
+  };
+  std::vector<std::uint32_t> handle_;  // per listed pair: block << local_bits_ | index
+  std::vector<Block> block_;           // per block of kRows rows: its acting pairs' shares
   unsigned local_bits_ = 31;
 };
 
