@@ -414,19 +414,18 @@ void Simulation::step() {
 }
 
 SimulationState Simulation::save_state() const {
-  SimulationState state{time_,
-                        step_,
-                        skin_,
-                        lost_,
-                        particles_,
-                        reference_position_,
-                        listed_count_,
-                        wall_history_,
-                        neighbors_.save(),
-                        {},
-                        mesh_contacts_.save()};
-  for (const ParticleFactory& f : factories_) state.factories.push_back(f.save());
-  return state;
+  const SimulationStateView v = state_view();  // the same fields, copied
+  return {v.time,
+          v.step,
+          v.skin,
+          v.lost,
+          v.particles,
+          v.reference_position,
+          v.listed_count,
+          v.wall_history,
+          {v.neighbors.offsets, v.neighbors.partner, v.neighbors.history, v.neighbors.builds},
+          v.factories,
+          v.mesh_contacts};
 }
 
 SimulationStateView Simulation::state_view() const {

@@ -8,8 +8,7 @@
 #include <sstream>
 
 #include "io/checkpoint.hpp"
-#include "particles/box_fill.hpp"
-#include "support/two_body.hpp"
+#include "support/falling_bed.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,28 +23,7 @@ std::string bytes_of(const fs::path& path) {
 }
 
 TEST(CheckpointView, TheLiveStateAndItsCopyWriteTheSameFile) {
-  Interaction in;
-  in.restitution = 0.4;
-  in.static_friction = 0.5;
-  in.rolling_friction = 0.2;
-  in.surface_energy = 0.14;
-  Domain d;
-  d.bounded = true;
-  d.min = {0, 0, -0.01};
-  d.max = {0.02, 0.02, 0.1};
-  d.periodic = {true, true, false};
-  std::vector<PlaneWall> walls{{{0, 0, 0}, {0, 0, 1}, 0, 0, {}}};
-  auto sim = test::make_simulation({test::soil()}, in, walls, 2e-5, {0, 0, -9.81}, d);
-  BoxFillRequest fill;
-  fill.min = {0, 0, 0};
-  fill.max = {0.02, 0.02, 0.03};
-  fill.count = 600;
-  fill.size = SizeDistribution::uniform(0.8e-3, 1.2e-3);
-  fill.seed = 9;
-  const BoxFillResult placed = fill_box(fill, {}, {});
-  for (std::size_t k = 0; k < placed.centres.size(); ++k) {
-    sim->add_particle(test::sphere(placed.centres[k], placed.radii[k], {0, 0, -0.5}));
-  }
+  auto sim = test::falling_bed(600, 0.02, 0.03, 9, {0, 0, -0.5});
   for (int s = 0; s < 300; ++s) sim->step();
   ASSERT_GT(sim->active_pair_contacts(), 100u);  // history to write
 

@@ -6,36 +6,13 @@
 
 #include <cstring>
 
-#include "particles/box_fill.hpp"
-#include "support/two_body.hpp"
+#include "support/falling_bed.hpp"
 
 namespace clod {
 namespace {
 
 std::unique_ptr<Simulation> falling_bed() {
-  Interaction in;
-  in.restitution = 0.4;
-  in.static_friction = 0.5;
-  in.rolling_friction = 0.2;
-  in.surface_energy = 0.14;
-  Domain d;
-  d.bounded = true;
-  d.min = {0, 0, -0.01};
-  d.max = {0.03, 0.03, 0.2};
-  d.periodic = {true, true, false};
-  std::vector<PlaneWall> walls{{{0, 0, 0}, {0, 0, 1}, 0, 0, {}}};
-  auto sim = test::make_simulation({test::soil()}, in, walls, 2e-5, {0, 0, -9.81}, d);
-  BoxFillRequest fill;
-  fill.min = {0, 0, 0};
-  fill.max = {0.03, 0.03, 0.06};
-  fill.count = 4000;
-  fill.size = SizeDistribution::uniform(0.8e-3, 1.2e-3);
-  fill.seed = 5;
-  const BoxFillResult placed = fill_box(fill, {}, {});
-  for (std::size_t k = 0; k < placed.centres.size(); ++k) {
-    sim->add_particle(test::sphere(placed.centres[k], placed.radii[k], {0.1, -0.05, -0.5}));
-  }
-  return sim;
+  return test::falling_bed(4000, 0.03, 0.06, 5, {0.1, -0.05, -0.5});
 }
 
 std::vector<double> state(const Simulation& sim) {
