@@ -31,3 +31,6 @@ output:
   interval: 0.25
   particles_csv: true
   vtk: false
+  # A bed of this size takes hours on 2 cores: clod holeform resumes an interrupted build from
+  # the latest checkpoint (about 0.2 GB, replaced at each interval).
+  checkpoint_interval: 0.25
