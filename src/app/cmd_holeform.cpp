@@ -50,6 +50,7 @@ struct HoleformArgs {
   std::string bed;
   int threads = 0;
   bool report = true;
+  bool bed_only = false;
 };
 
 std::string read_text(const fs::path& p) {
@@ -69,10 +70,12 @@ bool finished_run(const fs::path& dir) {
   }
 }
 
-void run_clod(const std::string& scene, const fs::path& out, int threads, const fs::path& log) {
+void run_clod(const std::string& scene, const fs::path& out, int threads, const fs::path& log,
+              const fs::path& restart = {}) {
   std::string command = shell_quote(clod_executable()) + " run " + shell_quote(scene) + " --out " +
                         shell_quote(out.string()) + " --overwrite -q";
   if (threads > 0) command += " -j " + std::to_string(threads);
+  if (!restart.empty()) command += " --restart " + shell_quote(restart.string());
   command += " > " + shell_quote(log.string()) + " 2>&1";
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
@@ -90,6 +93,44 @@ void run_clod(const std::string& scene, const fs::path& out, int threads, const 
   }
   std::printf("  done in %.0f s (%s)\n", seconds, out.c_str());
   std::fflush(stdout);
+}
+
+// Builds the bed in OUT/bed. A full-size bed takes hours, so a build that was interrupted
+// (`may_resume`: the bed scene is the one it was started with) continues from its latest
+// checkpoint. That checkpoint is first copied to OUT/bed-resume.ckpt, because the restarted run
+// replaces the folder it lies in as soon as it starts, before it has written a checkpoint of its
+// own; the copy is the one to resume from if the restart is interrupted in between.
+void build_bed(const std::string& bed_scene, const fs::path& out, int threads, bool may_resume) {
+  const fs::path bed_dir = out / "bed";
+  const fs::path resume = out / "bed-resume.ckpt";
+  const fs::path latest = bed_dir / "checkpoint" / "latest.ckpt";
+  if (!may_resume) {
+    fs::remove(resume);
+  } else if (fs::is_regular_file(latest)) {
+    const fs::path partial = out / "bed-resume.ckpt.part";
+    fs::copy_file(latest, partial, fs::copy_options::overwrite_existing);
+    fs::rename(partial, resume);
+  }
+  fs::create_directories(bed_dir);
+  if (fs::is_regular_file(resume)) {
+    std::printf("clod holeform: resuming the bed (%s) from its checkpoint %s ...\n",
+                bed_scene.c_str(), resume.c_str());
+    std::fflush(stdout);
+    try {
+      run_clod(bed_scene, bed_dir, threads, out / "bed.log", resume);
+    } catch (const std::exception&) {
+      std::fprintf(stderr,
+                   "clod holeform: the bed was being resumed from %s; to build it anew "
+                   "instead, remove that file and %s\n",
+                   resume.c_str(), bed_dir.c_str());
+      throw;
+    }
+  } else {
+    std::printf("clod holeform: building the bed (%s) ...\n", bed_scene.c_str());
+    std::fflush(stdout);
+    run_clod(bed_scene, bed_dir, threads, out / "bed.log");
+  }
+  fs::remove(resume);
 }
 
 // The bed's bulk density, with each particle's density from the bed scene's materials.
@@ -146,11 +187,12 @@ void run_holeform(const HoleformArgs& a) {
     if (finished_run(bed_dir) && !bed_scene_changed) {
       std::printf("clod holeform: reusing the bed in %s\n", bed_dir.c_str());
     } else {
-      std::printf("clod holeform: building the bed (%s) ...\n", bed_scene.c_str());
-      std::fflush(stdout);
-      fs::create_directories(bed_dir);
-      run_clod(bed_scene, bed_dir, threads, out / "bed.log");
+      build_bed(bed_scene, out, threads, !bed_scene_changed);
     }
+  }
+  if (a.bed_only) {
+    std::printf("clod holeform: the bed is in %s (--bed-only: no passes)\n", bed_csv.c_str());
+    return;
   }
   BedInfo bed = describe_bed(bed_scene, bed_csv);
   const std::vector<CsvParticle> bed_rows = read_particle_csv_last_time(bed.csv);
@@ -294,6 +336,8 @@ void register_holeform_command(CLI::App& app) {
   c->add_option("--threads,-j", a->threads, "OpenMP threads per pass (default: all cores)")
       ->check(CLI::Range(0, 4096));
   c->add_flag("!--no-report", a->report, "Skip the figures and report.md");
+  c->add_flag("--bed-only", a->bed_only,
+              "Build the bed (or resume an interrupted build) and stop before the passes");
   c->callback([a] {
     try {
       run_holeform(*a);

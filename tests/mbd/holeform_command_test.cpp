@@ -197,3 +197,65 @@ TEST(HoleformCommand, StlDeviceInAResizedBin) {
 }
 
 }  // namespace
+
+// The last frame of a particles.csv, as text (a restart writes the same numbers or fails this).
+std::string last_frame(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line, time, frame;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const std::string t = line.substr(0, line.find(','));
+    if (t != time) frame.clear(), time = t;
+    frame += line + '\n';
+  }
+  return frame;
+}
+
+TEST(HoleformCommand, AnInterruptedBedResumesFromItsCheckpoint) {
+  // A full-size bed takes hours: a build that was stopped continues from its latest checkpoint
+  // and ends where an uninterrupted build ends, bit for bit. The interruption is made as a kill
+  // leaves it: a run folder whose run.json still says "running", with a checkpoint at 0.25 s
+  // and a particles.csv that stops before the bed is at rest.
+  const fs::path dir = fs::path(testing::TempDir()) / "holeform_resume";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string bed = std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_bed.yaml";
+  std::ofstream(dir / "experiment.yaml") << "bed: " << bed << "\ndevices: [square]\n";
+  const fs::path out = dir / "out";
+  int status = 0;
+  std::string log = run("run " + bed + " --out " + (out / "bed").string() +
+                            " --set simulation.end_time=0.4 --set output.checkpoint_interval=0.25"
+                            " -q -j 2",
+                        status);
+  ASSERT_EQ(status, 0) << log;
+  ASSERT_TRUE(fs::exists(out / "bed" / "checkpoint" / "latest.ckpt"));
+  nlohmann::json record = read_json(out / "bed" / "run.json");
+  record["status"] = "running";
+  std::ofstream(out / "bed" / "run.json") << record.dump(2);
+
+  const std::string experiment = (dir / "experiment.yaml").string();
+  log = run("holeform " + experiment + " --out " + out.string() + " --bed-only -j 1", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("resuming the bed"), std::string::npos) << log;
+  EXPECT_EQ(log.find("building the bed"), std::string::npos) << log;
+  const nlohmann::json resumed = read_json(out / "bed" / "run.json");
+  EXPECT_EQ(resumed["status"], "finished");
+  EXPECT_NE(resumed["restarted_from"].get<std::string>().find("bed-resume.ckpt"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "bed-resume.ckpt"));  // used up
+  EXPECT_FALSE(fs::exists(out / "square"));           // --bed-only: no pass
+
+  const fs::path straight = dir / "straight";
+  log = run("holeform " + experiment + " --out " + straight.string() + " --bed-only -j 2", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("building the bed"), std::string::npos) << log;
+  const std::string expected = last_frame(straight / "bed" / "particles.csv");
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(last_frame(out / "bed" / "particles.csv"), expected);
+  EXPECT_GT(resumed["final"]["time"].get<double>(), 0.5);  // past the interruption and `after`
+
+  // A finished bed is reused, not resumed.
+  log = run("holeform " + experiment + " --out " + out.string() + " --bed-only -j 1", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("reusing the bed"), std::string::npos) << log;
+}
