@@ -132,17 +132,26 @@ def main(folder):
 
     # Force-time curves of all devices (Figure 16's data as curves): the resultant, and beside it
     # the draft (Fx) and vertical (Fz) components, which the resultant alone hides.
+    # With replicates, each curve is their mean with a band of +- one sd.
+    reps = replicates(folder, metrics)
+    spread_text = (f" Curves: mean over {len(reps)} replicates (beds of different seeds), band: +- one sd."
+                   if len(reps) > 1 else " One replicate: the pass-to-pass scatter is not shown.")
     fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
     for d in devices:
-        forces = read_forces(os.path.join(folder, d, "forces.csv"), offset)
-        total = forces["punch0"][:, 1:4] + forces["jaw0"][:, 1:4]
-        t = forces["punch0"][:, 0]
+        curves = {"total": [], "jaw": [], "fx": [], "fz": []}
+        for path, m in reps:
+            forces = read_forces(os.path.join(path, d, "forces.csv"), m["layout"]["start_time"])
+            total = forces["punch0"][:, 1:4] + forces["jaw0"][:, 1:4]
+            t = forces["punch0"][:, 0]
+            curves["total"].append((t, np.linalg.norm(total, axis=1)))
+            curves["jaw"].append((forces["jaw0"][:, 0], np.linalg.norm(forces["jaw0"][:, 1:4], axis=1)))
+            curves["fx"].append((t, total[:, 0]))
+            curves["fz"].append((t, total[:, 2]))
         c = DEVICE_COLOURS.get(d, None)
-        axes[0].plot(t, np.linalg.norm(total, axis=1), color=c, label=f"{d}: punch + jaw")
-        axes[0].plot(forces["jaw0"][:, 0], np.linalg.norm(forces["jaw0"][:, 1:4], axis=1), color=c, ls=":",
-                     lw=1, label=f"{d}: jaw")
-        axes[1].plot(t, total[:, 0], color=c, label=d)
-        axes[2].plot(t, total[:, 2], color=c, label=d)
+        band(axes[0], curves["total"], c, f"{d}: punch + jaw")
+        band(axes[0], curves["jaw"], c, f"{d}: jaw", ls=":", lw=1)
+        band(axes[1], curves["fx"], c, d)
+        band(axes[2], curves["fz"], c, d)
     for ax in axes[1:]:
         ax.axhline(0.0, color="k", lw=0.5)
     axes[0].set_title("Soil force on the hole-forming device")
@@ -150,14 +159,17 @@ def main(folder):
                      figures, made, "force_time.png",
                      "Soil force on punch + jaw: resultant (top; dotted: on the jaw alone), horizontal "
                      "component Fx (middle; negative: against the travel, the draft) and vertical component "
-                     "Fz (bottom; positive: pushing the device up).")
+                     "Fz (bottom; positive: pushing the device up)." + spread_text)
 
     # Maximum forces against the study's.
     fig, ax = plt.subplots(figsize=(6, 4))
     x = np.arange(len(devices))
-    clod = [metrics["devices"][d]["force"]["device"]["max"] for d in devices]
+    force = [mean_sd(values(reps, d, lambda m: m["force"]["device"]["max"])) for d in devices]
+    clod = [f[0] for f in force]
     study = [metrics["devices"][d]["study"]["max_force"] for d in devices]
-    ax.bar(x - 0.2, clod, 0.4, label="Clod", color=[DEVICE_COLOURS.get(d) for d in devices])
+    ax.bar(x - 0.2, clod, 0.4, label="Clod" + (f" (mean +- sd, {len(reps)} replicates)" if len(reps) > 1 else ""),
+           color=[DEVICE_COLOURS.get(d) for d in devices], yerr=[f[1] for f in force] if len(reps) > 1 else None,
+           capsize=4)
     ax.bar(x + 0.2, study, 0.4, label="study (Fig. 16)", color="#999999")
     for k in range(len(devices)):
         ax.text(x[k] - 0.2, clod[k], f"{clod[k]:.2f}", ha="center", va="bottom", fontsize=8)
@@ -168,14 +180,19 @@ def main(folder):
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "max_force.png"), dpi=130)
     plt.close(fig)
-    made.append(("max_force.png", "Maximum resultant force (N) over the pass, Clod beside the study."))
+    made.append(("max_force.png", "Maximum resultant force (N) over the pass, Clod beside the study"
+                 + (f"; error bars: +- one sd over {len(reps)} replicates." if len(reps) > 1 else
+                    "; one replicate, so no error bars.")))
+    orderings_figure(metrics, devices, figures, made)
 
     # Jaw angle over time with the detected events.
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for d in devices:
-        header, data = read_mechanism(os.path.join(folder, d, "mechanism.csv"), offset)
-        q = header.index("jaw0_hinge.position")
-        ax.plot(data[:, 0], np.degrees(data[:, q]), color=DEVICE_COLOURS.get(d), label=d)
+        curves = []
+        for path, m in reps:
+            header, data = read_mechanism(os.path.join(path, d, "mechanism.csv"), m["layout"]["start_time"])
+            curves.append((data[:, 0], np.degrees(data[:, header.index("jaw0_hinge.position")])))
+        band(ax, curves, DEVICE_COLOURS.get(d), d)
         jaw = metrics["devices"][d]["jaw"]
         for key, marker in (("opens", "^"), ("closes", "v")):
             if happened(jaw[key]) is not None:
@@ -185,7 +202,8 @@ def main(folder):
         ax.axvline(ev[key], color="k", lw=0.6, ls="--")
         ax.text(ev[key], ax.get_ylim()[1], label, fontsize=7, rotation=90, va="top")
     finish_time_plot(fig, ax, "jaw opening (deg)", figures, made, "jaw_angle.png",
-                     "Jaw opening angle (deg) from the mechanism; triangles: detected opening and closing.")
+                     "Jaw opening angle (deg) from the mechanism; triangles: detected opening and closing"
+                     + (" in replicate 1." + spread_text if len(reps) > 1 else "."))
 
     # Sections after the pass coloured by layer (Figures 12 and 13).
     n = len(devices)
@@ -242,8 +260,10 @@ def main(folder):
     top.savefig(os.path.join(figures, "section_top.png"), dpi=130)
     plt.close(side)
     plt.close(top)
-    made.append(("section_side.png", "Vertical section through the hole after the pass, by layer (study Fig. 13)."))
-    made.append(("section_top.png", "Horizontal section after the pass, by layer (study Fig. 12)."))
+    which = f" Replicate 1 of {len(reps)} (a section is one pass's)." if len(reps) > 1 else ""
+    made.append(("section_side.png",
+                 "Vertical section through the hole after the pass, by layer (study Fig. 13)." + which))
+    made.append(("section_top.png", "Horizontal section after the pass, by layer (study Fig. 12)." + which))
 
     velocity_maps(folder, metrics, devices, offset, figures, made)
     write_report(folder, metrics, devices, made, setups)
@@ -307,6 +327,46 @@ def velocity_maps(folder, metrics, devices, offset, figures, made):
             caption += (" The table's speeds are at each device's own event frame: "
                         + ", ".join(f"{d} {own[d]:.3f} s" for d in devices) + ".")
         made.append((name, caption))
+
+
+def replicates(folder, metrics):
+    """[(subfolder, metrics.json)] of every replicate, the experiment folder itself first (a folder
+    of one replicate: just that)."""
+    reps = [(folder, metrics)]
+    for sub in metrics.get("replicates", {}).get("folders", ["."])[1:]:
+        path = os.path.join(folder, sub)
+        with open(os.path.join(path, "metrics.json")) as f:
+            reps.append((path, json.load(f)))
+    return reps
+
+
+def band(ax, series, color, label, **style):
+    """One curve per replicate, drawn as their mean with a band of +- one sd (on the first
+    replicate's times; the others are interpolated there). One replicate: its curve."""
+    t = series[0][0]
+    ys = np.array([np.interp(t, ti, yi) for ti, yi in series])
+    mean = ys.mean(axis=0)
+    ax.plot(t, mean, color=color, label=label, **style)
+    if len(series) > 1:
+        sd = ys.std(axis=0, ddof=1)
+        ax.fill_between(t, mean - sd, mean + sd, color=color, alpha=0.2, lw=0)
+
+
+def values(reps, device, value):
+    """A metric of one device in every replicate (None where the event did not happen)."""
+    out = []
+    for _, m in reps:
+        v = value(m["devices"][device])
+        out.append(None if v is None or (isinstance(v, float) and math.isnan(v)) else v)
+    return out
+
+
+def mean_sd(vs):
+    """(mean, sd, count) of the values that are not None; sd 0 for one."""
+    got = [v for v in vs if v is not None]
+    if not got:
+        return None, 0.0, 0
+    return float(np.mean(got)), float(np.std(got, ddof=1)) if len(got) > 1 else 0.0, len(got)
 
 
 def pass_setup(folder, metrics, device, before):
@@ -398,21 +458,69 @@ TABLE = [
 ]
 
 
-def metrics_table(metrics, devices):
-    """The table of comparison.md, drawn here from metrics.json in the report's units (comparison.md
-    mixes cm^2 with mm and writes an event that never happened as -1.000)."""
+def metrics_table(reps, devices):
+    """The table of comparison.md, drawn here from metrics.json in the report's units: each value,
+    or its mean +- sd over the replicates ("(k of N)": the event happened in k of them)."""
     lines = ["| metric | " + " | ".join(f"{d} | study {d}" for d in devices) + " |",
              "|---|" + "---:|---:|" * len(devices)]
+    first = reps[0][1]
     for name, value, study_key, fmt in TABLE:
         cells = []
         for d in devices:
-            m = metrics["devices"][d]
-            v = value(m)
-            s = m["study"].get(study_key) if study_key else None
-            cells.append(fmt(v))
-            cells.append(f"{fmt(s)} (x{v / s:.2f})" if s and v is not None else "-")
+            vs = values(reps, d, lambda m: happened_or_value(value(m), fmt))
+            mean, sd, count = mean_sd(vs)
+            text = fmt(mean) if count else "never"
+            if len(reps) > 1 and count:
+                text += " ± " + fmt(sd)
+                if count < len(reps):
+                    text += f" ({count} of {len(reps)})"
+            cells.append(text)
+            s = first["devices"][d]["study"].get(study_key) if study_key else None
+            cells.append(f"{fmt(s)} (x{mean / s:.2f})" if s and count else "-")
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return lines
+
+
+def happened_or_value(v, fmt):
+    """An event time that did not happen as None; other values as they are."""
+    return happened(v) if fmt is when else v
+
+
+def orderings_figure(metrics, devices, figures, made):
+    """The study's orderings (metrics.json "orderings"): one panel per metric with each device's
+    value, or mean +- sd over the replicates as bars with error bars."""
+    orderings = metrics.get("orderings") or []
+    if not orderings:
+        return
+    n = len(orderings)
+    cols = 4 if n > 4 else n
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.9 * rows), squeeze=False)
+    wanted = ["square", "cone", "bionic"]
+    count = orderings[0]["replicates"]
+    for k, o in enumerate(orderings):
+        ax = axes[k // cols][k % cols]
+        means = [o["devices"][d]["mean"] or 0.0 for d in wanted]
+        sds = [o["devices"][d]["sd"] for d in wanted]
+        ax.bar(range(3), means, yerr=sds if count > 1 else None, capsize=4,
+               color=[DEVICE_COLOURS[d] for d in wanted])
+        ax.set_xticks(range(3), wanted, fontsize=8)
+        verdict = "reproduced" if o["reproduced"] else "NOT reproduced"
+        if count > 1:
+            verdict += f", {o['replicates_holding']} of {count}"
+        ax.set_title(f"{o['metric']}\n({o['claim']}: {verdict})", fontsize=7)
+        if o["unit"]:
+            ax.set_ylabel(o["unit"].replace("^2", "²"), fontsize=8)
+        ax.tick_params(labelsize=7)
+    for k in range(n, rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "orderings.png"), dpi=130)
+    plt.close(fig)
+    made.append(("orderings.png", "The study's orderings, one panel per metric: each device's value"
+                 + (f", mean +- one sd over {count} replicates (error bars)" if count > 1 else
+                    " (one replicate: no error bars)")
+                 + "; the title says whether the study's order holds on the means and in how many replicates."))
 
 
 def ordering(metrics, devices, value, unit):
@@ -422,6 +530,29 @@ def ordering(metrics, devices, value, unit):
     ok = all(values[k] > values[k + 1] for k in range(len(values) - 1))
     text = ", ".join(f"{d} {v:.3g}{unit}" for d, v in zip(wanted, values))
     return ok, text
+
+
+def ordering_line(o):
+    """One of metrics.json's "orderings" as a sentence of the report."""
+    n = o["replicates"]
+    unit = o["unit"].replace("^2", "²")
+    parts = []
+    for d in ("square", "cone", "bionic"):
+        s = o["devices"][d]
+        if s["mean"] is None:
+            parts.append(f"{d} never")
+            continue
+        # Three significant digits of the mean, and the sd to the same decimals.
+        digits = max(0, 2 - math.floor(math.log10(abs(s["mean"])))) if s["mean"] else 0
+        text = f"{d} {s['mean']:.{digits}f}" + (f" ± {s['sd']:.{digits}f}" if n > 1 else "")
+        parts.append(text + (f" {unit}" if unit else ""))
+    verdict = "**reproduced**" if o["reproduced"] else "**NOT reproduced**"
+    if n > 1:
+        verdict += f" on the means, in {o['replicates_holding']} of {n} replicates"
+        if o["reproduced"]:
+            verdict += ("; the means are apart by more than their sds" if o["separated"] else
+                        "; the means are within their sds")
+    return f"{o['metric']} (study: {o['claim']}; {o['study']}): {verdict} ({', '.join(parts)})"
 
 
 def same_or_each(values, devices, spec):
@@ -480,15 +611,19 @@ def caveats(metrics, devices, setups):
         lines.append(f"- **Density.** The settled bed's bulk density is {metrics['bed']['bulk_density']:.0f} "
                      f"kg/m³ (solid fraction {metrics['bed']['solid_fraction']:.3f}); the study's field soil: "
                      f"{metrics['bed']['study_field_density']:.0f} kg/m³.")
-    # Replicates: one pass per device unless the metrics count more.
-    replicates = {d: int(metrics["devices"][d].get("replicates", metrics.get("replicates", 1))) for d in devices}
-    seeds = sorted({setups[d].get("seed") for d in devices if setups[d].get("seed") is not None})
-    count = same_or_each(replicates, devices, "d")
-    text = (f"- **Replicates.** {count} {'pass' if count == '1' else 'passes'} per device, all from the same bed"
-            + (f" (seed {', '.join(map(str, seeds))})" if seeds else "") + ".")
-    if max(replicates.values()) == 1:
-        text += (" The run-to-run scatter is not measured, so a difference between devices cannot be told "
-                 "from noise: the ordering checks above are single comparisons.")
+    # Replicates: one bed and one pass per device unless metrics.json counts more.
+    info = metrics.get("replicates", {})
+    count = int(info.get("count", 1))
+    bed_seeds = info.get("bed_seeds", [])
+    if count > 1:
+        text = (f"- **Replicates.** {count} beds (seeds {', '.join(map(str, bed_seeds))}), each passed once by every "
+                "device; the tables give mean ± sd over them. The scatter between beds is the only one "
+                "measured: the seeder's assumed parameters (below) are fixed.")
+    else:
+        text = ("- **Replicates.** One pass per device, all from the same bed"
+                + (f" (bed seed {bed_seeds[0]})" if bed_seeds else "") + ". The run-to-run scatter is not "
+                "measured, so a difference between devices cannot be told from noise: the ordering checks above "
+                "are single comparisons (`--replicates N` measures it).")
     lines.append(text)
     # The seeder: none of these numbers is the study's.
     lines.append(
@@ -531,11 +666,15 @@ def write_report(folder, metrics, devices, made, setups):
              f"Times are on the study's clock; the tip enters the soil at {metrics['layout']['enter_time']:.3f} s "
              f"and leaves it at {metrics['layout']['exit_time']:.3f} s.", "",
              "## Metrics beside the study's values", ""]
-    lines += metrics_table(metrics, devices)
+    reps = replicates(folder, metrics)
+    lines += metrics_table(reps, devices)
     lines += ["", "Units: mm, mm², N, m/s, s. \"never\": the event did not happen during the pass. "
               "(xR): Clod's value is R times the study's.", "",
               "## The study's ordering (square > cone > bionic)", ""]
-    if all(d in devices for d in ("square", "cone", "bionic")):
+    if metrics.get("orderings"):
+        for o in metrics["orderings"]:
+            lines.append("- " + ordering_line(o))
+    elif all(d in devices for d in ("square", "cone", "bionic")):
         for name, unit, value in checks:
             ok, text = ordering(metrics, devices, value, unit)
             lines.append(f"- {name}: {'reproduced' if ok else 'NOT reproduced'} ({text})")

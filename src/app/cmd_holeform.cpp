@@ -25,6 +25,7 @@
 #include "core/error.hpp"
 #include "geometry/stl.hpp"
 #include "holeform/bed_scene.hpp"
+#include "holeform/comparison.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
@@ -51,6 +52,7 @@ struct HoleformArgs {
   int threads = 0;
   bool report = true;
   bool bed_only = false;
+  int replicates = 0;  ///< 0: the experiment's `replicates`
 };
 
 std::string read_text(const fs::path& p) {
@@ -71,11 +73,12 @@ bool finished_run(const fs::path& dir) {
 }
 
 void run_clod(const std::string& scene, const fs::path& out, int threads, const fs::path& log,
-              const fs::path& restart = {}) {
+              const fs::path& restart = {}, const std::vector<std::string>& sets = {}) {
   std::string command = shell_quote(clod_executable()) + " run " + shell_quote(scene) + " --out " +
                         shell_quote(out.string()) + " --overwrite -q";
   if (threads > 0) command += " -j " + std::to_string(threads);
   if (!restart.empty()) command += " --restart " + shell_quote(restart.string());
+  for (const std::string& set : sets) command += " --set " + shell_quote(set);
   command += " > " + shell_quote(log.string()) + " 2>&1";
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
@@ -100,7 +103,8 @@ void run_clod(const std::string& scene, const fs::path& out, int threads, const 
 // checkpoint. That checkpoint is first copied to OUT/bed-resume.ckpt, because the restarted run
 // replaces the folder it lies in as soon as it starts, before it has written a checkpoint of its
 // own; the copy is the one to resume from if the restart is interrupted in between.
-void build_bed(const std::string& bed_scene, const fs::path& out, int threads, bool may_resume) {
+void build_bed(const std::string& bed_scene, const fs::path& out, int threads, bool may_resume,
+               const std::vector<std::string>& sets) {
   const fs::path bed_dir = out / "bed";
   const fs::path resume = out / "bed-resume.ckpt";
   const fs::path latest = bed_dir / "checkpoint" / "latest.ckpt";
@@ -117,7 +121,7 @@ void build_bed(const std::string& bed_scene, const fs::path& out, int threads, b
                 bed_scene.c_str(), resume.c_str());
     std::fflush(stdout);
     try {
-      run_clod(bed_scene, bed_dir, threads, out / "bed.log", resume);
+      run_clod(bed_scene, bed_dir, threads, out / "bed.log", resume, sets);
     } catch (const std::exception&) {
       std::fprintf(stderr,
                    "clod holeform: the bed was being resumed from %s; to build it anew "
@@ -128,7 +132,7 @@ void build_bed(const std::string& bed_scene, const fs::path& out, int threads, b
   } else {
     std::printf("clod holeform: building the bed (%s) ...\n", bed_scene.c_str());
     std::fflush(stdout);
-    run_clod(bed_scene, bed_dir, threads, out / "bed.log");
+    run_clod(bed_scene, bed_dir, threads, out / "bed.log", {}, sets);
   }
   fs::remove(resume);
 }
@@ -153,14 +157,12 @@ std::vector<BedParticle> to_bed(const std::vector<CsvParticle>& rows) {
   return bed;
 }
 
-void run_holeform(const HoleformArgs& a) {
-  const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
-  std::vector<const HoleformDevice*> devices;
-  for (const HoleformDevice& d : x.devices)
-    if (a.device == "all" || a.device == d.name) devices.push_back(&d);
-  if (devices.empty()) find_device(x, a.device, "--device");  // throws, listing the names
-  const int threads = a.threads > 0 ? a.threads : x.threads;
-  const fs::path out(a.out);
+// One replicate in OUT: its bed (the bed scene with `bed_sets`, e.g. another seed) and a pass per
+// device; writes OUT/metrics.json and OUT/comparison.md and returns the metrics. Nothing of it
+// is run again that has finished with the same inputs.
+nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
+                             const std::vector<const HoleformDevice*>& devices, int threads,
+                             const fs::path& out, const std::vector<std::string>& bed_sets) {
   fs::create_directories(out);
 
   // The bed scene: the experiment's, or that scene resized to the experiment's bin (written
@@ -187,12 +189,12 @@ void run_holeform(const HoleformArgs& a) {
     if (finished_run(bed_dir) && !bed_scene_changed) {
       std::printf("clod holeform: reusing the bed in %s\n", bed_dir.c_str());
     } else {
-      build_bed(bed_scene, out, threads, !bed_scene_changed);
+      build_bed(bed_scene, out, threads, !bed_scene_changed, bed_sets);
     }
   }
   if (a.bed_only) {
     std::printf("clod holeform: the bed is in %s (--bed-only: no passes)\n", bed_csv.c_str());
-    return;
+    return {};
   }
   BedInfo bed = describe_bed(bed_scene, bed_csv);
   const std::vector<CsvParticle> bed_rows = read_particle_csv_last_time(bed.csv);
@@ -311,9 +313,57 @@ void run_holeform(const HoleformArgs& a) {
     all["devices"][device->name] = m;
   }
   write_file_atomically(out / "metrics.json", json_text(all, 2) + "\n");
-  const std::string table = comparison_table(all["devices"]);
+  write_file_atomically(out / "comparison.md", comparison_table({all["devices"]}));
+  return all;
+}
+
+void run_holeform(const HoleformArgs& a) {
+  const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
+  std::vector<const HoleformDevice*> devices;
+  for (const HoleformDevice& d : x.devices)
+    if (a.device == "all" || a.device == d.name) devices.push_back(&d);
+  if (devices.empty()) find_device(x, a.device, "--device");  // throws, listing the names
+  const int threads = a.threads > 0 ? a.threads : x.threads;
+  const int replicates = a.replicates > 0 ? a.replicates : x.replicates;
+  if (replicates > 1 && !a.bed.empty()) {
+    throw InputError("--bed " + a.bed + " with " + std::to_string(replicates) +
+                     " replicates: each replicate is a bed of its own seed; give --bed or "
+                     "--replicates, not both");
+  }
+  const fs::path out(a.out);
+  // Replicate 1 is the experiment folder itself, with the bed scene's seed, so that a single
+  // run is the first replicate of a later --replicates N; replicate K (K > 1) is
+  // OUT/replicate-K, with its bed's seed K - 1 above the bed scene's.
+  const std::uint64_t seed = load_scene(x.bed_scene).simulation.seed;
+  std::vector<nlohmann::json> all;
+  std::vector<ReplicateMetrics> by_replicate;
+  nlohmann::json folders = nlohmann::json::array(), seeds = nlohmann::json::array();
+  for (int k = 1; k <= replicates; ++k) {
+    const std::string folder = k == 1 ? "." : "replicate-" + std::to_string(k);
+    std::vector<std::string> bed_sets;
+    if (k > 1) bed_sets.push_back("simulation.seed=" + std::to_string(seed + k - 1));
+    if (replicates > 1) {
+      std::printf("clod holeform: replicate %d of %d (bed seed %llu, %s)\n", k, replicates,
+                  static_cast<unsigned long long>(seed + k - 1), (out / folder).c_str());
+      std::fflush(stdout);
+    }
+    all.push_back(run_replicate(a, x, devices, threads, k == 1 ? out : out / folder, bed_sets));
+    if (a.bed_only) continue;
+    by_replicate.push_back(all.back()["devices"]);
+    folders.push_back(folder);
+    seeds.push_back(seed + k - 1);
+  }
+  if (a.bed_only) return;
+  nlohmann::json& summary = all.front();
+  summary["replicates"] = {{"count", replicates}, {"folders", folders}, {"bed_seeds", seeds}};
+  summary["orderings"] = study_orderings(by_replicate);
+  write_file_atomically(out / "metrics.json", json_text(summary, 2) + "\n");
+  const std::string table = comparison_table(by_replicate);
   write_file_atomically(out / "comparison.md", table);
   std::printf("\n%s\n", table.c_str());
+  const std::vector<std::string> lines = orderings_lines(summary["orderings"]);
+  if (!lines.empty()) std::printf("The study's orderings:\n");
+  for (const std::string& line : lines) std::printf("- %s\n", line.c_str());
   if (a.report) {
     write_holeform_report(out.string());
     std::printf("report: %s\n", (out / "report.md").c_str());
@@ -336,6 +386,10 @@ void register_holeform_command(CLI::App& app) {
   c->add_option("--threads,-j", a->threads, "OpenMP threads per pass (default: all cores)")
       ->check(CLI::Range(0, 4096));
   c->add_flag("!--no-report", a->report, "Skip the figures and report.md");
+  c->add_option("--replicates", a->replicates,
+                "Beds of N seeds, each passed by every device; metrics as mean ± sd (default: "
+                "the experiment's replicates, 1)")
+      ->check(CLI::Range(1, 1000));
   c->add_flag("--bed-only", a->bed_only,
               "Build the bed (or resume an interrupted build) and stop before the passes");
   c->callback([a] {

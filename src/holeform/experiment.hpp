@@ -43,7 +43,8 @@ struct HoleformExperiment {
   SeederParams seeder;
   HoleformAnalysis analysis;
   HoleformOutput output;
-  int threads = 0;  ///< per pass; 0 = all cores
+  int threads = 0;     ///< per pass; 0 = all cores
+  int replicates = 1;  ///< beds (seeds) each device passes; metrics as mean ± sd
 };
 
 /// Reads and checks an experiment file; throws SceneError naming file:line and key.

@@ -24,6 +24,8 @@ const KeyTable<HoleformExperiment>& experiment_keys() {
       by_hand<S>("analysis", "-", keys::kSection, "how passes are measured (analysis)"),
       by_hand<S>("output", "-", keys::kSection, "what each pass writes (output)"),
       whole("threads", &S::threads, 0, 4096, "-", "threads per pass; 0 = all cores"),
+      whole("replicates", &S::replicates, 1, 1000, "-",
+            "beds of as many seeds, each passed by every device (--replicates)"),
   };
   return table;
 }

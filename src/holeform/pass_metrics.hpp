@@ -26,8 +26,4 @@ nlohmann::json device_json(const HoleformDevice& device, double insertion_depth)
 nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
                             const HoleformExperiment& x, const SeederLayout& layout);
 
-/// The comparison of several devices' metrics as a Markdown table (with the study's values
-/// and Clod / study ratios where the study gives a number).
-std::string comparison_table(const nlohmann::json& metrics_by_device);
-
 }  // namespace clod

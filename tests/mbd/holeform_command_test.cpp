@@ -4,6 +4,7 @@
 // than the punch went), a second invocation reruns nothing, and the report is drawn; and an
 // STL device in a bin resized by the experiment.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -258,4 +259,68 @@ TEST(HoleformCommand, AnInterruptedBedResumesFromItsCheckpoint) {
   log = run("holeform " + experiment + " --out " + out.string() + " --bed-only -j 1", status);
   ASSERT_EQ(status, 0) << log;
   EXPECT_NE(log.find("reusing the bed"), std::string::npos) << log;
+}
+
+TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
+  // --replicates 2: the experiment folder is replicate 1 (the bed scene's seed, 5), replicate-2
+  // has a bed of seed 6; the metrics give both, the orderings judge their means, the report has
+  // the orderings figure, and a second call runs nothing again.
+  const fs::path out = fs::path(testing::TempDir()) / "holeform_replicates";
+  fs::remove_all(out);
+  const std::string experiment =
+      std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
+  const std::string args = "holeform " + experiment + " --out " + out.string() +
+                           " --set devices=[square,cone,bionic] --replicates 2 -j 2";
+  int status = 0;
+  const std::string log = run(args, status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_EQ(read_json(out / "bed" / "run.json")["seed"].get<int>(), 5);
+  EXPECT_EQ(read_json(out / "replicate-2" / "bed" / "run.json")["seed"].get<int>(), 6);
+  const nlohmann::json all = read_json(out / "metrics.json");
+  EXPECT_EQ(all["replicates"]["count"].get<int>(), 2);
+  EXPECT_EQ(all["replicates"]["bed_seeds"], nlohmann::json::parse("[5, 6]"));
+  const nlohmann::json second = read_json(out / "replicate-2" / "metrics.json");
+  const nlohmann::json& force = all["orderings"][0];
+  ASSERT_EQ(force["metric"], "max resultant force on the device");
+  double sum[3] = {0, 0, 0};
+  int holding = 1;
+  const char* names[3] = {"square", "cone", "bionic"};
+  for (const nlohmann::json* r : {&all, &second}) {
+    double f[3];
+    for (int d = 0; d < 3; ++d) {
+      f[d] = (*r)["devices"][names[d]]["force"]["device"]["max"].get<double>();
+      sum[d] += f[d];
+    }
+    holding += (f[0] > f[1] && f[1] > f[2]) ? 1 : 0;
+  }
+  --holding;
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_DOUBLE_EQ(force["devices"][names[d]]["mean"].get<double>(), 0.5 * sum[d]) << names[d];
+  }
+  EXPECT_EQ(force["replicates_holding"].get<int>(), holding);
+  EXPECT_EQ(force["reproduced"].get<bool>(), sum[0] > sum[1] && sum[1] > sum[2]);
+  // Two beds of different seeds are different beds.
+  EXPECT_NE(last_frame(out / "bed" / "particles.csv"),
+            last_frame(out / "replicate-2" / "bed" / "particles.csv"));
+  EXPECT_NE(log.find("The study's orderings:"), std::string::npos) << log;
+  EXPECT_NE(log.find("of 2 replicates"), std::string::npos) << log;
+  std::ifstream table(out / "comparison.md");
+  std::stringstream t;
+  t << table.rdbuf();
+  EXPECT_NE(t.str().find(" ± "), std::string::npos) << t.str();
+  EXPECT_TRUE(fs::exists(out / "figures" / "orderings.png"));
+  std::ifstream report(out / "report.md");
+  std::stringstream r;
+  r << report.rdbuf();
+  EXPECT_NE(r.str().find("figures/orderings.png"), std::string::npos);
+  EXPECT_NE(r.str().find("2 beds (seeds 5, 6)"), std::string::npos) << r.str();
+
+  const std::string again = run(args + " --no-report", status);
+  ASSERT_EQ(status, 0) << again;
+  EXPECT_EQ(again.find("running the pass"), std::string::npos) << again;
+  EXPECT_EQ(again.find("building the bed"), std::string::npos) << again;
+  // --bed gives one bed to every replicate: refused.
+  const std::string both = run(args + " --bed " + (out / "bed" / "particles.csv").string(), status);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << both;
+  EXPECT_NE(both.find("give --bed or --replicates"), std::string::npos) << both;
 }
