@@ -573,7 +573,7 @@ def passes(items):
     return "pass" if len(items) == 1 else "passes"
 
 
-def caveats(metrics, devices, setups):
+def caveats(folder, metrics, devices, setups):
     """What limits the comparison with the study, from this folder's data: every sentence is built
     from the numbers of these passes, so it stays true when the scene or the settings change."""
     s = setups[devices[0]]
@@ -607,6 +607,25 @@ def caveats(metrics, devices, setups):
     if abs(depth - study_d) > 0.05 * study_d:
         text += f" The bed is {'shallower' if depth < study_d else 'deeper'} than the study's."
     lines.append(text)
+    # The bin's floor and walls: a zone that reaches them is confined by the bin.
+    reached = []
+    reps = replicates(folder, metrics)
+    for d in devices:
+        for what, path in (("disturbed zone", ("disturbance", "reaches")), ("hole", ("surface", "hole", "reaches"))):
+            where = {}
+            for k, (_, m) in enumerate(reps):
+                node = m["devices"][d]
+                for key in path:
+                    node = node.get(key, {}) if isinstance(node, dict) else {}
+                for w in node or []:
+                    where.setdefault(w, []).append(k + 1)
+            for w, ks in where.items():
+                at = "" if len(reps) == 1 else f" (replicate{'s' if len(ks) > 1 else ''} {', '.join(map(str, ks))})"
+                reached.append(f"the {what} of {d} reaches the {w}{at}")
+    if reached:
+        lines.append("- **Bin boundaries.** " + "; ".join(reached).capitalize() + ". There the bin confines the "
+                     "soil, so those measures are the bin's as much as the device's: a larger or deeper bin "
+                     "(`bin:` in the experiment) tells how much.")
     if "bulk_density" in metrics["bed"] and "study_field_density" in metrics["bed"]:
         lines.append(f"- **Density.** The settled bed's bulk density is {metrics['bed']['bulk_density']:.0f} "
                      f"kg/m³ (solid fraction {metrics['bed']['solid_fraction']:.3f}); the study's field soil: "
@@ -680,7 +699,7 @@ def write_report(folder, metrics, devices, made, setups):
             lines.append(f"- {name}: {'reproduced' if ok else 'NOT reproduced'} ({text})")
     else:
         lines.append("- needs all three devices (run with --device all)")
-    lines += ["", "## Caveats", ""] + caveats(metrics, devices, setups)
+    lines += ["", "## Caveats", ""] + caveats(folder, metrics, devices, setups)
     lines += ["", "## Figures", ""]
     for name, caption in made:
         lines += [f"![{caption}](figures/{name})", "", f"*{caption}*", ""]

@@ -216,6 +216,8 @@ SurfaceMetrics measure_surface(const std::vector<BedParticle>& before,
   s.hole_depth = s.surface - deepest;
   s.hole_min_x = static_cast<double>(i0) * cell;
   s.hole_max_x = static_cast<double>(i1 + 1) * cell;
+  s.hole_min_y = static_cast<double>(j0) * cell;
+  s.hole_max_y = static_cast<double>(j1 + 1) * cell;
 
   // The ridge: behind the hole (-x), within its width, up to three hole lengths away.
   const long reach = 3 * (i1 - i0 + 1);
@@ -241,6 +243,39 @@ double max_speed(const std::vector<BedParticle>& particles) {
   double v = 0.0;
   for (const BedParticle& p : particles) v = std::max(v, norm(p.velocity));
   return v;
+}
+
+BedExtent bed_extent(const std::vector<BedParticle>& bed) {
+  BedExtent e{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+  for (const BedParticle& p : bed) {
+    const Vec3 r{p.radius, p.radius, p.radius};
+    const Vec3 lo = p.position - r, hi = p.position + r;
+    e.min = {std::min(e.min.x, lo.x), std::min(e.min.y, lo.y), std::min(e.min.z, lo.z)};
+    e.max = {std::max(e.max.x, hi.x), std::max(e.max.y, hi.y), std::max(e.max.z, hi.z)};
+  }
+  return e;
+}
+
+std::vector<std::string> boundaries_reached(const ZoneBox& zone, const BedExtent& bed,
+                                            double margin) {
+  std::vector<std::string> reached;
+  if (zone.max_x < zone.min_x) return reached;  // an empty zone
+  if (zone.min_z <= bed.min.z + margin) reached.emplace_back("floor");
+  if (zone.min_x <= bed.min.x + margin) reached.emplace_back("end wall -x");
+  if (zone.max_x >= bed.max.x - margin) reached.emplace_back("end wall +x");
+  if (zone.min_y <= bed.min.y + margin) reached.emplace_back("side wall -y");
+  if (zone.max_y >= bed.max.y - margin) reached.emplace_back("side wall +y");
+  return reached;
+}
+
+ZoneBox disturbed_box(const DisturbanceMetrics& d) {
+  if (d.displaced == 0) return {0.0, -1.0, 0.0, -1.0, 0.0};
+  return {d.top.min_a, d.top.max_a, d.top.min_b, d.top.max_b, d.side.min_b};
+}
+
+ZoneBox hole_box(const SurfaceMetrics& s) {
+  if (s.hole_length <= 0.0) return {0.0, -1.0, 0.0, -1.0, 0.0};
+  return {s.hole_min_x, s.hole_max_x, s.hole_min_y, s.hole_max_y, s.surface - s.hole_depth};
 }
 
 }  // namespace clod

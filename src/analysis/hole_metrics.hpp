@@ -6,6 +6,7 @@
 // Frame: the seeder travels along +x; z is up; the bed surface is horizontal.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "math/vec3.hpp"
@@ -64,6 +65,7 @@ struct SurfaceMetrics {
   // the connected patch around the hole centre.
   double hole_length = 0.0, hole_width = 0.0, hole_depth = 0.0;
   double hole_min_x = 0.0, hole_max_x = 0.0;
+  double hole_min_y = 0.0, hole_max_y = 0.0;
   // The ridge behind the hole (towards -x, where the sweeping tip throws the soil): highest
   // rise above the original surface and the length along x over which the surface stands
   // more than half a mean diameter above it, within the hole's width.
@@ -80,5 +82,27 @@ SurfaceMetrics measure_surface(const std::vector<BedParticle>& before,
 
 /// Largest particle speed among `particles` (m/s).
 double max_speed(const std::vector<BedParticle>& particles);
+
+/// What the particles of a bed fill: from the lowest particle bottom to the highest top, and
+/// the same sideways (the bin's inside, as far as the bed reaches).
+struct BedExtent {
+  Vec3 min, max;
+};
+BedExtent bed_extent(const std::vector<BedParticle>& bed);
+
+/// A box [min, max] that a zone spans (x, y, and its lowest z; its top is the surface).
+struct ZoneBox {
+  double min_x = 0.0, max_x = 0.0, min_y = 0.0, max_y = 0.0, min_z = 0.0;
+};
+
+/// The bin's boundaries that a zone comes within `margin` of: "floor", "end wall -x",
+/// "end wall +x", "side wall -y", "side wall +y" (the bin confines what happens there, so a
+/// measure of that zone is the bin's as much as the device's).
+std::vector<std::string> boundaries_reached(const ZoneBox& zone, const BedExtent& bed,
+                                            double margin);
+
+/// The disturbed zone (from its top and side views) and the hole as boxes.
+ZoneBox disturbed_box(const DisturbanceMetrics& d);
+ZoneBox hole_box(const SurfaceMetrics& s);
 
 }  // namespace clod

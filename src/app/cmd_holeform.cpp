@@ -309,6 +309,17 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
       run_clod((dir / "pass.yaml").string(), dir, threads, dir / "run.log");
     }
     nlohmann::json m = measure_pass(dir.string(), *device, x, device_layout);
+    for (const auto& [what, key] : {std::pair{"disturbed zone", m["disturbance"]["reaches"]},
+                                    std::pair{"hole", m["surface"]["hole"]["reaches"]}}) {
+      if (key.empty()) continue;
+      std::string walls;
+      for (const auto& w : key) walls += (walls.empty() ? "" : ", ") + w.get<std::string>();
+      std::printf(
+          "warning: %s: the %s reaches the bin's %s: the bin confines it there, so its measures "
+          "are the bin's as much as the device's (a deeper or larger bin: bin: in the "
+          "experiment)\n",
+          device->name.c_str(), what, walls.c_str());
+    }
     write_file_atomically(dir / "metrics.json", json_text(m, 2) + "\n");
     all["devices"][device->name] = m;
   }
@@ -334,20 +345,21 @@ void run_holeform(const HoleformArgs& a) {
   // Replicate 1 is the experiment folder itself, with the bed scene's seed, so that a single
   // run is the first replicate of a later --replicates N; replicate K (K > 1) is
   // OUT/replicate-K, with its bed's seed K - 1 above the bed scene's.
-  const std::uint64_t seed = load_scene(x.bed_scene).simulation.seed;
   std::vector<nlohmann::json> all;
   std::vector<ReplicateMetrics> by_replicate;
   nlohmann::json folders = nlohmann::json::array(), seeds = nlohmann::json::array();
+  std::uint64_t seed = 0;  // the bed scene's, read once replicate 1 has checked that scene
   for (int k = 1; k <= replicates; ++k) {
     const std::string folder = k == 1 ? "." : "replicate-" + std::to_string(k);
     std::vector<std::string> bed_sets;
     if (k > 1) bed_sets.push_back("simulation.seed=" + std::to_string(seed + k - 1));
     if (replicates > 1) {
-      std::printf("clod holeform: replicate %d of %d (bed seed %llu, %s)\n", k, replicates,
-                  static_cast<unsigned long long>(seed + k - 1), (out / folder).c_str());
+      std::printf("clod holeform: replicate %d of %d (%s)\n", k, replicates,
+                  (out / folder).c_str());
       std::fflush(stdout);
     }
     all.push_back(run_replicate(a, x, devices, threads, k == 1 ? out : out / folder, bed_sets));
+    if (k == 1) seed = load_scene(x.bed_scene).simulation.seed;
     if (a.bed_only) continue;
     by_replicate.push_back(all.back()["devices"]);
     folders.push_back(folder);

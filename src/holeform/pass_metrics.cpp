@@ -266,6 +266,13 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
                         {"area", d.side.area},
                         {"x", {d.side.min_a, d.side.max_a}},
                         {"z", {d.side.min_b, d.side.max_b}}}}};
+  // Where the bin's floor or walls confine the disturbed zone or the hole, their measures are
+  // the bin's as much as the device's: within one mean particle diameter of the bed's extent.
+  const BedExtent extent = bed_extent(before);
+  double diameter = 0.0;
+  for (const BedParticle& p : before) diameter += 2.0 * p.radius;
+  diameter /= static_cast<double>(std::max<std::size_t>(1, before.size()));
+  m["disturbance"]["reaches"] = boundaries_reached(disturbed_box(d), extent, diameter);
   m["layer_mixing"] = {{"lower_layer_top", d.lower_layer_top},
                        {"upper_into_lower", d.upper_into_lower},
                        {"middle_into_lower", d.middle_into_lower}};
@@ -275,7 +282,10 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
                    {{"length", s.hole_length},
                     {"width", s.hole_width},
                     {"depth", s.hole_depth},
-                    {"x", {s.hole_min_x, s.hole_max_x}}}},
+                    {"x", {s.hole_min_x, s.hole_max_x}},
+                    {"y", {s.hole_min_y, s.hole_max_y}},
+                    // the surface grid's cells are two diameters: one cell of margin
+                    {"reaches", boundaries_reached(hole_box(s), extent, 4.0 * diameter)}}},
                   {"ridge", {{"height", s.ridge_height}, {"length", s.ridge_length}}}};
   const StudyValues sv = study_values(device.study);
   m["study"] = {{"max_force", sv.max_force},

@@ -70,6 +70,43 @@ TEST(HoleMetrics, HoleAndRidgeOfAKnownShape) {
   EXPECT_EQ(d.upper_into_lower, 0u);
 }
 
+TEST(HoleMetrics, ZonesThatReachTheBinsFloorOrWallsAreNamed) {
+  const auto before = flat_bed();
+  const BedExtent bed = bed_extent(before);
+  EXPECT_NEAR(bed.min.z, 0.0, 1e-15);
+  EXPECT_NEAR(bed.max.x, 0.100, 1e-15);
+  EXPECT_NEAR(bed.max.y, 0.040, 1e-15);
+  // A zone in the middle reaches nothing; within the margin of the floor and the +x end wall
+  // it reaches those two; one just outside the margin does not.
+  EXPECT_TRUE(boundaries_reached({0.040, 0.052, 0.016, 0.024, 0.004}, bed, 0.002).empty());
+  EXPECT_EQ(boundaries_reached({0.060, 0.0985, 0.016, 0.024, 0.0015}, bed, 0.002),
+            (std::vector<std::string>{"floor", "end wall +x"}));
+  EXPECT_TRUE(boundaries_reached({0.060, 0.0975, 0.016, 0.024, 0.0025}, bed, 0.002).empty());
+  EXPECT_EQ(boundaries_reached({0.001, 0.050, 0.001, 0.039, 0.008}, bed, 0.002),
+            (std::vector<std::string>{"end wall -x", "side wall -y", "side wall +y"}));
+  // A column dug down to the floor: the disturbed zone and the hole both reach it.
+  std::vector<BedParticle> after;
+  for (BedParticle p : before) {
+    if (p.position.x > 0.040 && p.position.x < 0.052 && p.position.y > 0.016 &&
+        p.position.y < 0.024) {
+      p.position.z += 0.030;  // lifted out of the bed and in flight: not part of its surface
+      p.velocity = {0.0, 0.0, 1.0};
+    }
+    after.push_back(p);
+  }
+  const DisturbanceMetrics d = measure_disturbance(before, after, 0.003);
+  EXPECT_EQ(boundaries_reached(disturbed_box(d), bed, 0.002), (std::vector<std::string>{"floor"}));
+  const SurfaceMetrics s = measure_surface(before, after, {0.046, 0.020, 0.010});
+  ASSERT_GT(s.hole_length, 0.0);
+  EXPECT_NEAR(s.hole_min_y, 0.016, 1e-12);
+  EXPECT_NEAR(s.hole_max_y, 0.024, 1e-12);
+  EXPECT_EQ(boundaries_reached(hole_box(s), bed, 0.004), (std::vector<std::string>{"floor"}));
+  // Nothing displaced: no zone, nothing reached.
+  EXPECT_TRUE(
+      boundaries_reached(disturbed_box(measure_disturbance(before, before, 0.003)), bed, 0.002)
+          .empty());
+}
+
 TEST(HoleMetrics, LayerMixingCountsParticlesCarriedDown) {
   const auto before = flat_bed();
   auto after = before;

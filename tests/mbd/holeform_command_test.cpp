@@ -303,6 +303,12 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   EXPECT_NE(last_frame(out / "bed" / "particles.csv"),
             last_frame(out / "replicate-2" / "bed" / "particles.csv"));
   EXPECT_NE(log.find("The study's orderings:"), std::string::npos) << log;
+  // The tiny bin confines the square's zone: that is said in the log and in the report.
+  const nlohmann::json& reaches = all["devices"]["square"]["disturbance"]["reaches"];
+  ASSERT_TRUE(reaches.is_array());
+  EXPECT_EQ(log.find("warning: square: the disturbed zone reaches") != std::string::npos,
+            !reaches.empty())
+      << log;
   EXPECT_NE(log.find("of 2 replicates"), std::string::npos) << log;
   std::ifstream table(out / "comparison.md");
   std::stringstream t;
@@ -314,6 +320,7 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   r << report.rdbuf();
   EXPECT_NE(r.str().find("figures/orderings.png"), std::string::npos);
   EXPECT_NE(r.str().find("2 beds (seeds 5, 6)"), std::string::npos) << r.str();
+  EXPECT_EQ(r.str().find("**Bin boundaries.**") != std::string::npos, !reaches.empty());
 
   const std::string again = run(args + " --no-report", status);
   ASSERT_EQ(status, 0) << again;
