@@ -445,6 +445,8 @@ TABLE = [
      "max_speed_at_jaw_open", fixed(3)),
     ("max particle speed as the punch leaves (m/s)", lambda m: m["velocity"]["at_exit"]["max_speed"],
      "max_speed_at_exit", fixed(3)),
+    ("max speed of particles above the surface (on the tool or in flight) as the punch leaves (m/s)",
+     lambda m: m["velocity"]["at_exit"].get("above_surface", {}).get("max_speed"), None, fixed(3)),
     ("displaced particles", lambda m: m["disturbance"]["displaced"], None, fixed(0)),
     ("disturbed area, top view (mm²)", lambda m: 1e6 * m["disturbance"]["top_view"]["area"], None, fixed(0)),
     ("disturbed area, side view (mm²)", lambda m: 1e6 * m["disturbance"]["side_view"]["area"], None, fixed(0)),

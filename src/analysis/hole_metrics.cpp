@@ -245,6 +245,20 @@ double max_speed(const std::vector<BedParticle>& particles) {
   return v;
 }
 
+SpeedSplit speeds_by_surface(const std::vector<BedParticle>& particles, double surface) {
+  SpeedSplit s;
+  for (const BedParticle& p : particles) {
+    const double v = norm(p.velocity);
+    if (p.position.z - p.radius > surface) {
+      s.above_surface = std::max(s.above_surface, v);
+      ++s.above_count;
+    } else {
+      s.in_bed = std::max(s.in_bed, v);
+    }
+  }
+  return s;
+}
+
 BedExtent bed_extent(const std::vector<BedParticle>& bed) {
   BedExtent e{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
   for (const BedParticle& p : bed) {

@@ -83,6 +83,16 @@ SurfaceMetrics measure_surface(const std::vector<BedParticle>& before,
 /// Largest particle speed among `particles` (m/s).
 double max_speed(const std::vector<BedParticle>& particles);
 
+/// The soil's speeds split at the original surface: the particles in the bed (their bottom at or
+/// below `surface`) and those wholly above it, stuck to the tool or in flight, whose speed is the
+/// tool's or a throw's rather than the soil's flow.
+struct SpeedSplit {
+  double in_bed = 0.0;          ///< max speed in the bed (m/s)
+  double above_surface = 0.0;   ///< max speed of the particles wholly above the surface (m/s)
+  std::size_t above_count = 0;  ///< how many of those
+};
+SpeedSplit speeds_by_surface(const std::vector<BedParticle>& particles, double surface);
+
 /// What the particles of a bed fill: from the lowest particle bottom to the highest top, and
 /// the same sideways (the bin's inside, as far as the bed reaches).
 struct BedExtent {

@@ -91,6 +91,11 @@ const std::vector<Metric>& table_metrics() {
          return number(m, {"velocity", "at_exit", "max_speed"});
        },
        "max_speed_at_exit", 3},
+      {"max speed above the surface (on the tool, in flight) as the punch leaves", "m/s",
+       [](const json& m) {
+         return number(m, {"velocity", "at_exit", "above_surface", "max_speed"});
+       },
+       nullptr, 3},
       {"displaced particles", "",
        [](const json& m) {
          return number(m, {"disturbance", "displaced"});

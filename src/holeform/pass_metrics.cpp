@@ -236,14 +236,24 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
   double at_open = 0.0, at_exit = 0.0;
   const auto& frame_open = nearest_frame(section, open_time, offset, at_open);
   const auto& frame_exit = nearest_frame(section, layout.exit_time, offset, at_exit);
+  // The soil's speed is that of the particles in the bed; those wholly above the original
+  // surface ride on the tool or fly, and are given apart (max_speed_all: every particle).
+  const double surface = layout.hole_centre.z;
+  const auto speeds = [&](const std::vector<BedParticle>& frame, const char* event, double at) {
+    const SpeedSplit split = speeds_by_surface(frame, surface);
+    return nlohmann::json{
+        {"event", event},
+        {"time", at},
+        {"max_speed", split.in_bed},
+        {"above_surface", {{"max_speed", split.above_surface}, {"count", split.above_count}}},
+        {"max_speed_all", max_speed(frame)}};
+  };
   m["velocity"] = {
       {"at_jaw_open",
-       {{"event", c.up ? "jaw opens" : "jaw never opened: tip lowest"},
-        {"time", at_open},
-        {"max_speed", max_speed(frame_open)}}},
-      {"at_exit",
-       {{"event", "tip leaves the soil"}, {"time", at_exit}, {"max_speed", max_speed(frame_exit)}}},
-      {"section_half_width", x.output.section_half_width}};
+       speeds(frame_open, c.up ? "jaw opens" : "jaw never opened: tip lowest", at_open)},
+      {"at_exit", speeds(frame_exit, "tip leaves the soil", at_exit)},
+      {"section_half_width", x.output.section_half_width},
+      {"surface", surface}};
 
   // Bed before and after.
   const auto frames = read_frames(dir / "particles.csv");

@@ -107,6 +107,21 @@ TEST(HoleMetrics, ZonesThatReachTheBinsFloorOrWallsAreNamed) {
           .empty());
 }
 
+TEST(HoleMetrics, SpeedsInTheBedAndAboveItAreApart) {
+  auto bed = flat_bed();                  // surface 10 mm
+  bed[10].velocity = {0.1, 0.0, 0.0};     // in the lowest layer
+  bed.back().velocity = {0.0, 0.0, 0.2};  // top layer, bottom at 8 mm: still in the bed
+  BedParticle stuck = bed.back();
+  stuck.position.z = 0.0115;  // its bottom 0.5 mm above the surface: on the tool
+  stuck.velocity = {0.0, 0.9, 0.0};
+  bed.push_back(stuck);
+  const SpeedSplit s = speeds_by_surface(bed, 0.010);
+  EXPECT_DOUBLE_EQ(s.in_bed, 0.2);
+  EXPECT_DOUBLE_EQ(s.above_surface, 0.9);
+  EXPECT_EQ(s.above_count, 1u);
+  EXPECT_DOUBLE_EQ(max_speed(bed), 0.9);
+}
+
 TEST(HoleMetrics, LayerMixingCountsParticlesCarriedDown) {
   const auto before = flat_bed();
   auto after = before;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -99,6 +100,14 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
   EXPECT_LT(depth, 0.020 + 0.006);
   EXPECT_GT(m["disturbance"]["displaced"].get<int>(), 10);
   EXPECT_GT(m["velocity"]["at_exit"]["max_speed"].get<double>(), 0.01);
+  // The soil's speed (in the bed) and the particles riding above it make up all of them.
+  for (const char* event : {"at_jaw_open", "at_exit"}) {
+    const nlohmann::json& v = m["velocity"][event];
+    EXPECT_DOUBLE_EQ(
+        std::max(v["max_speed"].get<double>(), v["above_surface"]["max_speed"].get<double>()),
+        v["max_speed_all"].get<double>())
+        << event;
+  }
 
   // A second run with the same inputs measures again without rerunning anything: it says so,
   // and no run record is rewritten (a wall-clock bound would fail on a busy machine).
