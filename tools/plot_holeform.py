@@ -265,8 +265,69 @@ def main(folder):
                  "Vertical section through the hole after the pass, by layer (study Fig. 13)." + which))
     made.append(("section_top.png", "Horizontal section after the pass, by layer (study Fig. 12)." + which))
 
+    height_maps(folder, metrics, devices, figures, made, len(reps))
     velocity_maps(folder, metrics, devices, offset, figures, made)
     write_report(folder, metrics, devices, made, setups)
+
+
+def top_height_grid(frame, cell, x0, y0, nx, ny):
+    """The highest particle top per cell of an nx x ny grid from (x0, y0) (NaN where a cell is
+    empty); rows as read_frames gives them."""
+    grid = np.full((ny, nx), np.nan)
+    i = np.floor((frame[:, 1] - x0) / cell).astype(int)
+    j = np.floor((frame[:, 2] - y0) / cell).astype(int)
+    top = frame[:, 3] + frame[:, 7]
+    inside = (i >= 0) & (i < nx) & (j >= 0) & (j < ny)
+    for a, b, z in zip(i[inside], j[inside], top[inside]):
+        if not z <= grid[b, a]:  # NaN or lower
+            grid[b, a] = z
+    return grid
+
+
+def height_maps(folder, metrics, devices, figures, made, count):
+    """The surface after the pass as a height map around the hole (above or below the original
+    surface, mm), on a grid of two mean diameters as the hole and ridge metrics use, one colour
+    scale for all devices. Particles wholly above the surface that still move faster than
+    0.05 m/s (on the tool, in flight) are left out, as in the metrics."""
+    surface = metrics["bed"]["surface"]
+    hole_x = metrics["layout"]["hole_centre"][0]
+    maps = {}
+    for d in devices:
+        path = os.path.join(folder, d, "particles.csv")
+        times = frame_times(path)
+        frames = read_frames(path, {times[0], times[-1]})
+        before, after = frames[times[0]], frames[times[-1]]
+        cell = 4.0 * float(np.mean(before[:, 7]))
+        y0, y1 = (before[:, 2] - before[:, 7]).min(), (before[:, 2] + before[:, 7]).max()
+        x0 = hole_x - 0.1
+        nx, ny = int(math.ceil(0.2 / cell)), int(math.ceil((y1 - y0) / cell))
+        speed = np.linalg.norm(after[:, 4:7], axis=1)
+        resting = ~((after[:, 3] - after[:, 7] > surface) & (speed > 0.05))
+        grid = top_height_grid(after[resting], cell, x0, y0, nx, ny)
+        maps[d] = (1e3 * (grid - surface), [1e3 * x0, 1e3 * (x0 + nx * cell), 1e3 * y0, 1e3 * (y0 + ny * cell)])
+    finite = np.concatenate([m[np.isfinite(m)] for m, _ in maps.values()])
+    limit = float(np.max(np.abs(finite))) if finite.size else 1.0
+    n = len(devices)
+    fig, axes = plt.subplots(n, 1, figsize=(9, 0.4 + 3.0 * n), squeeze=False, layout="constrained")
+    for k, d in enumerate(devices):
+        grid, extent = maps[d]
+        ax = axes[k][0]
+        image = ax.imshow(grid, origin="lower", extent=extent, cmap="RdBu_r", vmin=-limit, vmax=limit,
+                          interpolation="nearest")
+        hole = metrics["devices"][d]["surface"]["hole"]
+        ax.set_title(f"{d}: hole {1e3 * hole['length']:.0f} x {1e3 * hole['width']:.0f} mm, "
+                     f"{1e3 * hole['depth']:.1f} mm deep; ridge "
+                     f"{1e3 * metrics['devices'][d]['surface']['ridge']['height']:.1f} mm", fontsize=9)
+        ax.set_ylabel("y (mm)")
+        ax.set_aspect("equal")
+    axes[-1][0].set_xlabel("x (mm), travel towards +x")
+    fig.colorbar(image, ax=axes[:, 0].tolist(), label="surface after the pass minus the original surface (mm)")
+    fig.savefig(os.path.join(figures, "surface_height.png"), dpi=130)
+    plt.close(fig)
+    made.append(("surface_height.png",
+                 "The soil surface after the pass around the hole: the highest particle top per cell of two mean "
+                 "diameters, above (red) or below (blue) the original surface, one colour scale for all devices"
+                 + (f"; replicate 1 of {count}." if count > 1 else ".")))
 
 
 def velocity_maps(folder, metrics, devices, offset, figures, made):

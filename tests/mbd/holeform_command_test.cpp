@@ -324,6 +324,7 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   t << table.rdbuf();
   EXPECT_NE(t.str().find(" ± "), std::string::npos) << t.str();
   EXPECT_TRUE(fs::exists(out / "figures" / "orderings.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "surface_height.png"));
   std::ifstream report(out / "report.md");
   std::stringstream r;
   r << report.rdbuf();
