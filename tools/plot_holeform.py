@@ -330,6 +330,26 @@ def height_maps(folder, metrics, devices, figures, made, count):
                  + (f"; replicate 1 of {count}." if count > 1 else ".")))
 
 
+def draw_tool_outline(ax, path, time):
+    """The tools cut by the section plane at the section frame `time` (pass clock), from
+    section_meshes.csv (a pass run before it existed has none: nothing drawn, False)."""
+    if not os.path.exists(path):
+        return False
+    rows = {}
+    with open(path) as f:
+        f.readline()
+        for line in f:
+            t, mesh, *xyz = line.rstrip("\n").split(",")
+            rows.setdefault(float(t), []).append((mesh, [float(v) for v in xyz]))
+    if not rows:
+        return False
+    nearest = min(rows, key=lambda v: abs(v - time))
+    for mesh, (ax_, _, az, bx, _, bz) in rows[nearest]:
+        colour = "#555555" if mesh.startswith("jaw") else "k"
+        ax.plot([1e3 * ax_, 1e3 * bx], [1e3 * az, 1e3 * bz], color=colour, lw=1.2)
+    return True
+
+
 def velocity_maps(folder, metrics, devices, offset, figures, made):
     """Velocity vectors on the section through the hole (Figures 14 and 15). Every device is shown
     at the same event time and on one colour scale, so the panels compare like with like: the
@@ -354,6 +374,7 @@ def velocity_maps(folder, metrics, devices, offset, figures, made):
     n = len(devices)
     for key, name, what, study in events:
         fig, axes = plt.subplots(n, 1, figsize=(9, 2.8 * n), squeeze=False, layout="constrained")
+        drawn = False
         for k, d in enumerate(devices):
             t, fr = shown[key, d]
             ax = axes[k][0]
@@ -362,6 +383,7 @@ def velocity_maps(folder, metrics, devices, offset, figures, made):
             ax.scatter(fr[:, 1] * 1e3, fr[:, 3] * 1e3, s=1.0, color="#cccccc")
             ax.quiver(fr[moving, 1] * 1e3, fr[moving, 3] * 1e3, fr[moving, 4], fr[moving, 6], speed[moving],
                       cmap="jet", norm=norm, scale=8.0, width=0.002)
+            drawn = draw_tool_outline(ax, os.path.join(folder, d, "section_meshes.csv"), t - offset) or drawn
             jaw = metrics["devices"][d]["jaw"]["opens"]
             jaw_text = "jaw never opens" if happened(jaw) is None else f"jaw opens at {jaw:.3f} s"
             ax.set_title(f"{d}: t = {t:.3f} s, max {speed.max(initial=0.0):.3f} m/s ({jaw_text})", fontsize=9)
@@ -379,7 +401,8 @@ def velocity_maps(folder, metrics, devices, offset, figures, made):
         event = sorted({metrics["devices"][d]["events"][key] for d in devices})
         caption = (f"Particle velocities on the vertical section through the hole {what} ({study}): the section "
                    f"frame at {frame_text}, nearest to the event at {', '.join(f'{e:.3f}' for e in event)} s; all "
-                   f"devices on one colour scale, 0 to {norm.vmax:.3f} m/s.")
+                   f"devices on one colour scale, 0 to {norm.vmax:.3f} m/s."
+                   + (" Black: the punch's outline in the section plane, grey: the jaw's." if drawn else ""))
         # The table's speeds come from each device's own event frame (its jaw's opening): say so
         # where that is not the frame drawn here.
         metric = {"tip_lowest": "at_jaw_open", "tip_leaves_soil": "at_exit"}[key]

@@ -19,9 +19,9 @@ namespace clod {
 
 namespace {
 
-constexpr std::array<std::string_view, 9> kRunEntries = {
-    "scene.yaml",  "particles.csv", "particles.pvd", "particles", "forces.csv",
-    "section.csv", "mechanism.csv", "run.json",      "checkpoint"};
+constexpr std::array<std::string_view, 10> kRunEntries = {
+    "scene.yaml",  "particles.csv",      "particles.pvd", "particles", "forces.csv",
+    "section.csv", "section_meshes.csv", "mechanism.csv", "run.json",  "checkpoint"};
 
 /// Whether `inner` is `outer` or lies inside it (both canonical).
 bool inside(const fs::path& inner, const fs::path& outer) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "geometry/plane_cut.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
@@ -93,6 +94,33 @@ void RunWriter::write_section(const Simulation& simulation) {
   section_.flush();
   if (!section_)
     throw InternalError((dir_ / "section.csv").string() + ": write failed (disk full?)");
+  write_section_meshes(simulation);
+}
+
+void RunWriter::write_section_meshes(const Simulation& simulation) {
+  // The tools' outline in the section: where the mid-plane of the section box across its
+  // thinnest side cuts each mesh (a slab |y - y0| < h has the plane y = y0).
+  if (simulation.meshes().empty()) return;
+  const std::filesystem::path path = dir_ / "section_meshes.csv";
+  if (!section_meshes_.is_open()) {
+    section_meshes_.open(path, std::ios::binary | std::ios::trunc);
+    if (!section_meshes_)
+      throw InputError(path.string() + ": cannot create; choose a writable --out");
+    section_meshes_ << "time,mesh,ax,ay,az,bx,by,bz\n";
+    section_meshes_.precision(9);
+  }
+  const Vec3 size = options_.section_max - options_.section_min;
+  const int axis = size.x <= size.y && size.x <= size.z ? 0 : (size.y <= size.z ? 1 : 2);
+  const Vec3 normal{axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
+  const Vec3 point = 0.5 * (options_.section_min + options_.section_max);
+  for (const MeshBody& mesh : simulation.meshes()) {
+    for (const Segment& s : cut_by_plane(mesh.world, mesh.local.triangles, point, normal)) {
+      section_meshes_ << simulation.time() << ',' << mesh.name << ',' << s.a.x << ',' << s.a.y
+                      << ',' << s.a.z << ',' << s.b.x << ',' << s.b.y << ',' << s.b.z << '\n';
+    }
+  }
+  section_meshes_.flush();
+  if (!section_meshes_) throw InternalError(path.string() + ": write failed (disk full?)");
 }
 
 void RunWriter::write_run_json(const nlohmann::json& record) const {

@@ -41,6 +41,8 @@ class RunWriter {
   void write_forces(const Simulation& simulation);
   /// Appends the particles inside the section box to DIR/section.csv.
   void write_section(const Simulation& simulation);
+  /// With meshes, their outline in the section (DIR/section_meshes.csv) at the same times.
+  void write_section_meshes(const Simulation& simulation);
   void write_run_json(const nlohmann::json& record) const;
   /// Where the run is written now (a sibling of --out until commit()).
   const std::filesystem::path& dir() const { return dir_; }
@@ -51,7 +53,7 @@ class RunWriter {
   std::filesystem::path dir_;
   RunWriterOptions options_;
   std::vector<std::string> material_names_;
-  std::ofstream csv_, forces_, section_;
+  std::ofstream csv_, forces_, section_, section_meshes_;
   std::vector<PvdEntry> pvd_;
   std::size_t frames_ = 0;
 };

@@ -15,6 +15,7 @@ add_executable(geometry_tests
   shapes_test.cpp
   immersion_test.cpp
   punch_spec_test.cpp
+  plane_cut_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE clod_geometry GTest::gtest_main)
 if(TARGET CLI11::CLI11)

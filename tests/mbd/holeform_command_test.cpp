@@ -325,10 +325,17 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   EXPECT_NE(t.str().find(" ± "), std::string::npos) << t.str();
   EXPECT_TRUE(fs::exists(out / "figures" / "orderings.png"));
   EXPECT_TRUE(fs::exists(out / "figures" / "surface_height.png"));
+  // The tools' outline in the section, at the section's frames: punch and jaw both cut.
+  std::ifstream outline(out / "square" / "section_meshes.csv");
+  std::stringstream o;
+  o << outline.rdbuf();
+  EXPECT_NE(o.str().find(",punch0,"), std::string::npos);
+  EXPECT_NE(o.str().find(",jaw0,"), std::string::npos);
   std::ifstream report(out / "report.md");
   std::stringstream r;
   r << report.rdbuf();
   EXPECT_NE(r.str().find("figures/orderings.png"), std::string::npos);
+  EXPECT_NE(r.str().find("Black: the punch's outline"), std::string::npos);
   EXPECT_NE(r.str().find("2 beds (seeds 5, 6)"), std::string::npos) << r.str();
   EXPECT_EQ(r.str().find("**Bin boundaries.**") != std::string::npos, !reaches.empty());
 
