@@ -92,6 +92,7 @@ if(TARGET clod_mbd)
     mbd/mechanism_scene_test.cpp
     mbd/holeform_devices_test.cpp
     mbd/holeform_comparison_test.cpp
+    mbd/holeform_sensitivity_test.cpp
     mbd/mechanism_restart_test.cpp
   )
   target_link_libraries(mbd_tests PRIVATE clod_mbd clod_holeform)

@@ -785,6 +785,17 @@ def write_report(folder, metrics, devices, made, setups):
             lines.append(f"- {name}: {'reproduced' if ok else 'NOT reproduced'} ({text})")
     else:
         lines.append("- needs all three devices (run with --device all)")
+    lines += ["", "## Sensitivity to the unknowns", ""]
+    if metrics.get("sensitivity"):
+        lines.append("From `sensitivity/sensitivity.md` (`clod holeform ... --sensitivity`): a two-level design over "
+                     "the set-up's parameters that the study does not give, one comparison per point.")
+        lines.append("")
+        for v in metrics["sensitivity"]:
+            lines.append(f"- {v['metric']} ({v['claim']}): {v['verdict']}")
+    else:
+        lines.append("Not run for this folder: `clod holeform EXPERIMENT --out DIR --sensitivity` runs the devices over "
+                     "a design of the unknowns (insertion depth, tip radius, forward speed, slip, jaw pre-tension) "
+                     "and says which orderings survive them.")
     lines += ["", "## Caveats", ""] + caveats(folder, metrics, devices, setups)
     lines += ["", "## Figures", ""]
     for name, caption in made:

@@ -29,6 +29,7 @@
 #include "holeform/experiment.hpp"
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
+#include "holeform/sensitivity.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
 #include "io/particle_csv.hpp"
@@ -36,6 +37,11 @@
 #include "io/scene_spec.hpp"
 #include "io/tool_scripts.hpp"
 #include "version.hpp"
+
+#ifdef CLOD_HAVE_DOE
+#include "doe/factorial.hpp"
+#include "doe/plackett_burman.hpp"
+#endif
 
 namespace fs = std::filesystem;
 
@@ -53,6 +59,8 @@ struct HoleformArgs {
   bool report = true;
   bool bed_only = false;
   int replicates = 0;  ///< 0: the experiment's `replicates`
+  bool sensitivity = false;
+  std::vector<std::string> factors;  ///< KEY=LOW:HIGH; empty: the default unknowns
 };
 
 std::string read_text(const fs::path& p) {
@@ -328,13 +336,152 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
   return all;
 }
 
-void run_holeform(const HoleformArgs& a) {
-  const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
+std::vector<const HoleformDevice*> chosen_devices(const HoleformExperiment& x,
+                                                  const std::string& device) {
   std::vector<const HoleformDevice*> devices;
   for (const HoleformDevice& d : x.devices)
-    if (a.device == "all" || a.device == d.name) devices.push_back(&d);
-  if (devices.empty()) find_device(x, a.device, "--device");  // throws, listing the names
+    if (device == "all" || device == d.name) devices.push_back(&d);
+  if (devices.empty()) find_device(x, device, "--device");  // throws, listing the names
+  return devices;
+}
+
+// The sensitivity verdicts of OUT/sensitivity (null if it has none yet).
+nlohmann::json sensitivity_of(const fs::path& out) {
+  const fs::path file = out / "sensitivity" / "sensitivity.json";
+  if (!fs::exists(file)) return nullptr;
+  try {
+    return nlohmann::json::parse(read_text(file)).at("verdicts");
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+void print_sensitivity(const nlohmann::json& verdicts, const std::string& where) {
+  std::printf("Sensitivity to the unknowns (%s):\n", where.c_str());
+  for (const auto& v : verdicts) {
+    std::printf("- %s (%s): %s\n", v["metric"].get<std::string>().c_str(),
+                v["claim"].get<std::string>().c_str(), v["verdict"].get<std::string>().c_str());
+  }
+}
+
+// --sensitivity: a two-level screening design over the unknowns, every point one comparison of
+// the devices over the experiment's bed (OUT/bed), in OUT/sensitivity/point-K; the verdicts in
+// OUT/sensitivity/sensitivity.json and .md. Finished points are not run again.
+void run_sensitivity(const HoleformArgs& a, const HoleformExperiment& x, int threads) {
+#ifndef CLOD_HAVE_DOE
+  (void)a, (void)x, (void)threads;
+  throw InputError("--sensitivity: this clod was built without the design module (CLOD_WITH_DOE)");
+#else
+  std::vector<SensitivityFactor> factors;
+  for (const std::string& f : a.factors) {
+    try {
+      factors.push_back(parse_sensitivity_factor(f));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--factor ") + e.what());
+    }
+  }
+  if (factors.empty()) factors = default_sensitivity_factors();
+  const fs::path out(a.out);
+  std::string bed_csv = a.bed;
+  if (bed_csv.empty()) {  // the experiment's own bed, built or reused as a plain run would
+    HoleformArgs bed_only = a;
+    bed_only.bed_only = true;
+    run_replicate(bed_only, x, chosen_devices(x, a.device), threads, out, {});
+    bed_csv = (out / "bed" / "particles.csv").string();
+  }
+  std::vector<std::string> names;
+  for (const SensitivityFactor& f : factors) names.push_back(f.key);
+  // The smallest two-level design that gives every main effect: a full factorial for up to two
+  // unknowns, else Plackett-Burman (8 runs for the default five).
+  const int k = static_cast<int>(factors.size());
+  const doe::Design design =
+      k <= 2 ? doe::full_factorial(k, names) : doe::plackett_burman(k, 0, names);
+  const fs::path dir = out / "sensitivity";
+  fs::create_directories(dir);
+  std::vector<std::vector<double> > coded;
+  std::vector<nlohmann::json> orderings;
+  nlohmann::json points = nlohmann::json::array();
+  std::printf("clod holeform: sensitivity, a %d-run %s design over %zu unknowns\n", design.runs(),
+              design.kind.c_str(), factors.size());
+  for (int p = 0; p < design.runs(); ++p) {
+    std::vector<double> row;
+    for (int j = 0; j < design.factor_count(); ++j) row.push_back(design.coded(p, j));
+    coded.push_back(row);
+    const std::vector<std::string> overrides = point_overrides(factors, row);
+    const std::string folder = "point-" + std::to_string(p + 1);
+    nlohmann::json point = {{"folder", folder}, {"overrides", overrides}};
+    std::string text;
+    for (const std::string& o : overrides) text += " " + o;
+    std::printf("clod holeform: sensitivity point %d of %d:%s\n", p + 1, design.runs(),
+                text.c_str());
+    std::fflush(stdout);
+    try {
+      std::vector<std::string> sets = a.sets;
+      sets.insert(sets.end(), overrides.begin(), overrides.end());
+      const HoleformExperiment xp = load_holeform_experiment(a.experiment, sets);
+      HoleformArgs pa = a;
+      pa.bed = bed_csv;
+      const nlohmann::json all =
+          run_replicate(pa, xp, chosen_devices(xp, a.device), threads, dir / folder, {});
+      orderings.push_back(study_orderings({all["devices"]}));
+      point["orderings"] = orderings.back();
+    } catch (const std::exception& e) {
+      // A point the set-up cannot make (a layout out of range, a failed pass) is reported and
+      // left out of the verdicts, not fatal to the others.
+      std::fprintf(stderr, "clod holeform: sensitivity point %d failed: %s\n", p + 1, e.what());
+      orderings.emplace_back(nullptr);
+      point["error"] = e.what();
+    }
+    points.push_back(point);
+  }
+  nlohmann::json f = nlohmann::json::array();
+  for (const SensitivityFactor& x_f : factors)
+    f.push_back({{"key", x_f.key}, {"low", x_f.low}, {"high", x_f.high}});
+  const nlohmann::json verdicts = sensitivity_verdicts(factors, coded, orderings);
+  const nlohmann::json record = {{"clod_version", kVersion},
+                                 {"git_revision", kGitRevision},
+                                 {"experiment", x.file},
+                                 {"design", design.kind},
+                                 {"factors", f},
+                                 {"coded", coded},
+                                 {"points", points},
+                                 {"verdicts", verdicts}};
+  write_file_atomically(dir / "sensitivity.json", json_text(record, 2) + "\n");
+  std::string md = "# Sensitivity of the study's orderings to the unknowns\n\n" +
+                   std::to_string(design.runs()) + "-run " + design.kind +
+                   " design; every point "
+                   "one pass per device over the bed " +
+                   bed_csv + ".\n\n| point |";
+  for (const SensitivityFactor& x_f : factors) md += " " + x_f.key + " |";
+  md += "\n|---|";
+  for (std::size_t j = 0; j < factors.size(); ++j) md += "---:|";
+  md += "\n";
+  for (int p = 0; p < design.runs(); ++p) {
+    md += "| " + std::to_string(p + 1) + (points[p].contains("error") ? " (failed)" : "") + " |";
+    for (const auto& o : points[p]["overrides"]) {
+      const std::string text = o.get<std::string>();
+      md += " " + text.substr(text.find('=') + 1) + " |";
+    }
+    md += "\n";
+  }
+  md += "\n## Verdicts\n\n";
+  for (const auto& v : verdicts) {
+    md += "- " + v["metric"].get<std::string>() + " (" + v["claim"].get<std::string>() +
+          "): " + v["verdict"].get<std::string>() + "\n";
+  }
+  write_file_atomically(dir / "sensitivity.md", md);
+  print_sensitivity(verdicts, (dir / "sensitivity.md").string());
+#endif
+}
+
+void run_holeform(const HoleformArgs& a) {
+  const HoleformExperiment x = load_holeform_experiment(a.experiment, a.sets);
+  const std::vector<const HoleformDevice*> devices = chosen_devices(x, a.device);
   const int threads = a.threads > 0 ? a.threads : x.threads;
+  if (a.sensitivity) {
+    run_sensitivity(a, x, threads);
+    return;
+  }
   const int replicates = a.replicates > 0 ? a.replicates : x.replicates;
   if (replicates > 1 && !a.bed.empty()) {
     throw InputError("--bed " + a.bed + " with " + std::to_string(replicates) +
@@ -369,6 +516,8 @@ void run_holeform(const HoleformArgs& a) {
   nlohmann::json& summary = all.front();
   summary["replicates"] = {{"count", replicates}, {"folders", folders}, {"bed_seeds", seeds}};
   summary["orderings"] = study_orderings(by_replicate);
+  const nlohmann::json sensitivity = sensitivity_of(out);
+  if (!sensitivity.is_null()) summary["sensitivity"] = sensitivity;
   write_file_atomically(out / "metrics.json", json_text(summary, 2) + "\n");
   const std::string table = comparison_table(by_replicate);
   write_file_atomically(out / "comparison.md", table);
@@ -376,6 +525,14 @@ void run_holeform(const HoleformArgs& a) {
   const std::vector<std::string> lines = orderings_lines(summary["orderings"]);
   if (!lines.empty()) std::printf("The study's orderings:\n");
   for (const std::string& line : lines) std::printf("- %s\n", line.c_str());
+  if (!sensitivity.is_null()) {
+    print_sensitivity(sensitivity, (out / "sensitivity" / "sensitivity.md").string());
+  } else if (!lines.empty()) {
+    std::printf(
+        "Sensitivity to the unknowns: not run yet (clod holeform %s --out %s "
+        "--sensitivity)\n",
+        a.experiment.c_str(), a.out.c_str());
+  }
   if (a.report) {
     write_holeform_report(out.string());
     std::printf("report: %s\n", (out / "report.md").c_str());
@@ -402,6 +559,12 @@ void register_holeform_command(CLI::App& app) {
                 "Beds of N seeds, each passed by every device; metrics as mean ± sd (default: "
                 "the experiment's replicates, 1)")
       ->check(CLI::Range(1, 1000));
+  c->add_flag("--sensitivity", a->sensitivity,
+              "Run the devices over a screening design of the unknowns (seeder and jaw) and "
+              "say which orderings survive them (OUT/sensitivity)");
+  c->add_option("--factor", a->factors,
+                "With --sensitivity: an unknown KEY=LOW:HIGH (repeatable; default: insertion "
+                "depth, tip radius, forward speed, slip, jaw pre-tension)");
   c->add_flag("--bed-only", a->bed_only,
               "Build the bed (or resume an interrupted build) and stop before the passes");
   c->callback([a] {

@@ -348,3 +348,48 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << both;
   EXPECT_NE(both.find("give --bed or --replicates"), std::string::npos) << both;
 }
+
+TEST(HoleformCommand, SensitivityRunsADesignOverTheUnknownsAndTheMainJobPrintsIt) {
+  // Two unknowns: a 2^2 design, four comparisons over the experiment's one bed; the verdicts
+  // count the points where each ordering held, and a plain run afterwards prints them.
+  const fs::path out = fs::path(testing::TempDir()) / "holeform_sensitivity";
+  fs::remove_all(out);
+  const std::string experiment =
+      std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
+  const std::string base = "holeform " + experiment + " --out " + out.string() +
+                           " --set devices=[square,cone,bionic] -j 2";
+  int status = 0;
+  std::string log = run(base +
+                            " --sensitivity --factor seeder.forward_speed=0.6:1.1"
+                            " --factor seeder.insertion_depth=0.015:0.025",
+                        status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_EQ(log.find("building the bed") != std::string::npos, true) << log;
+  const nlohmann::json s = read_json(out / "sensitivity" / "sensitivity.json");
+  ASSERT_EQ(s["points"].size(), 4u);
+  EXPECT_EQ(
+      s["points"][3]["overrides"],
+      nlohmann::json::parse(R"(["seeder.forward_speed=1.1", "seeder.insertion_depth=0.025"])"));
+  // Every point shares the one bed.
+  for (int p = 1; p <= 4; ++p) {
+    EXPECT_FALSE(fs::exists(out / "sensitivity" / ("point-" + std::to_string(p)) / "bed"));
+    EXPECT_TRUE(fs::exists(out / "sensitivity" / ("point-" + std::to_string(p)) / "square"));
+  }
+  const nlohmann::json& v = s["verdicts"];
+  ASSERT_EQ(v.size(), 7u);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    int holds = 0;
+    for (const auto& point : s["points"]) holds += point["orderings"][k]["reproduced"].get<bool>();
+    EXPECT_EQ(v[k]["holds"].get<int>(), holds) << v[k]["metric"];
+  }
+  EXPECT_NE(log.find("Sensitivity to the unknowns"), std::string::npos) << log;
+  // A factor that is not KEY=LOW:HIGH is refused before anything runs.
+  const std::string bad = run(base + " --sensitivity --factor seeder.slip=1", status);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << bad;
+  EXPECT_NE(bad.find("KEY=LOW:HIGH"), std::string::npos) << bad;
+
+  log = run(base + " --no-report", status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("Sensitivity to the unknowns"), std::string::npos) << log;
+  EXPECT_EQ(read_json(out / "metrics.json")["sensitivity"], v);
+}
