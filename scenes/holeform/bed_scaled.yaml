@@ -4,7 +4,7 @@
 # 460,000. Layers: lower (tag 0), middle (tag 1), upper (tag 2), generated one after the other
 # and settled under gravity; the run stops when the bed is at rest. Soil parameters: the
 # study's calibration (soil-soil static friction 0.49, rolling 0.26; soil-steel 0.46; JKR
-# 0.14 J/m^2; G = 1 MPa, Poisson 0.36) and the mid levels of Table 3 for the rest.
+# 0.14 J/m^2 at 1 mm, scaled to these particles below; G = 1 MPa, Poisson 0.36) and the mid levels of Table 3 for the rest.
 # Full scale: bed_study.yaml.
 simulation:
   time_step: auto
@@ -16,7 +16,12 @@ materials:
   soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
   steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}
 interactions:
-  - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.14}
+  # Surface energy scaled with the particle size so that the pull-off force keeps its ratio to a
+  # particle's weight (JKR pull-off 1.5 pi gamma R* against rho g R^3: gamma x (R / R_study)^2,
+  # the Bond-number rule of clod calibrate's scale.cohesion: bond): 0.14 x (1.5 / 1.0)^2. With
+  # the study's 0.14 J/m^2 these 1.5 mm particles had 0.44 of its cohesion per weight. The other
+  # reading, the study's value unscaled: surface_energy: 0.14 in this entry.
+  - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.315}
   # Soil-steel has no cohesion: the study's JKR (X7) is the soil-soil surface energy (Section 2.6,
   # "between soil particles"). The other reading is surface_energy: 0.14 here too.
   - {materials: [soil, steel], restitution: 0.5, static_friction: 0.46, rolling_friction: 0.15, surface_energy: 0.0}

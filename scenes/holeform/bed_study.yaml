@@ -14,6 +14,9 @@ materials:
   soil: {density: 2600, shear_modulus: 1.0e6, poisson: 0.36}
   steel: {density: 7800, shear_modulus: 7.0e10, poisson: 0.30}
 interactions:
+  # The study's 0.14 J/m^2 as it is: these particles are 1.1 times the study's 1 mm, so their
+  # pull-off force per weight is 0.83 of its (the Bond-number rule would give 0.17 J/m^2; the
+  # scaled bed, 1.5 times larger, applies it).
   - {materials: [soil, soil], restitution: 0.4, static_friction: 0.49, rolling_friction: 0.26, surface_energy: 0.14}
   # Soil-steel has no cohesion: the study's JKR (X7) is the soil-soil surface energy (Section 2.6,
   # "between soil particles"). The other reading is surface_energy: 0.14 here too.
