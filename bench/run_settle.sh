@@ -41,15 +41,8 @@ die() { echo "run_settle: $*" >&2; exit 1; }
 for N in $NS; do [ -n "${RX[$N]:-}" ] || die "N=$N: the 10k bed tiles only to 10000 (1x1), 50000 (5x1), 200000 (5x4), 500000 (10x5), 1000000 (10x10)"; done
 
 # --- Clod for this CPU: -march=native is opt-in (CLOD_NATIVE), and a benchmark opts in ------
-native_clod() {
-  local dir="$ROOT/build-native"
-  echo "run_settle: building Clod with -march=native (-DCLOD_NATIVE=ON) in $dir"
-  mkdir -p "$dir"
-  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCLOD_NATIVE=ON \
-      -DCLOD_TESTS=OFF > "$dir/build.log" 2>&1 && cmake --build "$dir" --target clod >> "$dir/build.log" 2>&1 \
-    && CLOD="$dir/clod" || echo "run_settle: the native build failed; see $dir/build.log"
-}
-[ -z "$CLOD" ] && [[ " $CODES " == *" clod "* ]] && native_clod
+. "$BENCH/native_clod.sh"
+[ -z "$CLOD" ] && [[ " $CODES " == *" clod "* ]] && CLOD=$(native_clod run_settle)
 
 # --- which codes can run here ------------------------------------------------------------
 codes=""; need_peers=0
