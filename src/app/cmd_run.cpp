@@ -75,8 +75,14 @@ nlohmann::json state_json(const Simulation& sim) {
 }
 
 RunWriterOptions section_options(const OutputSpec& out) {
-  RunWriterOptions w{
-      out.particles_csv, out.vtk, out.forces_csv, out.forces_interval <= 0.0, false, {}, {}};
+  RunWriterOptions w{out.particles_csv,
+                     out.vtk,
+                     out.forces_csv,
+                     out.forces_interval <= 0.0,
+                     out.vtk_interval <= 0.0,
+                     false,
+                     {},
+                     {}};
   if (out.section) {
     w.section = true;
     w.section_min = out.section->min;
@@ -257,6 +263,16 @@ void run_scene(const RunOptions& o) {
   const double forces_interval = scene.output.forces_interval;
   double next_forces = next_after(sim.time(), forces_interval);
   if (forces_interval > 0.0 && o.restart.empty()) writer.write_forces(sim);
+  // VTK frames on a schedule of their own (an animation), besides the first and last state.
+  const double vtk_interval = scene.output.vtk ? scene.output.vtk_interval : 0.0;
+  double next_vtk = next_after(sim.time(), vtk_interval);
+  std::int64_t last_vtk_step = -1;
+  auto vtk_frame = [&] {
+    ScopedPhase phase(sim.timers().output);
+    writer.write_vtk_frame(sim);
+    last_vtk_step = sim.step_index();
+  };
+  if (vtk_interval > 0.0 && o.restart.empty()) vtk_frame();
   // The run has started, its first state is written: with --overwrite it replaces the earlier
   // run now (until here, that run was untouched and a failure removed the new folder). Deleting
   // the earlier run is not part of this one's wall time.
@@ -287,6 +303,10 @@ void run_scene(const RunOptions& o) {
         frame();
         last_frame_step = sim.step_index();
         next_frame = next_after(sim.time(), interval);
+      }
+      if (sim.time() >= next_vtk - half_dt) {
+        vtk_frame();
+        next_vtk = next_after(sim.time(), vtk_interval);
       }
       if (sim.time() >= next_forces - half_dt) {
         ScopedPhase phase(sim.timers().output);
@@ -335,6 +355,7 @@ void run_scene(const RunOptions& o) {
   // The timing block covers the steps only, not the final frame and checkpoint.
   const auto steps_end = std::chrono::steady_clock::now();
   if (last_frame_step != sim.step_index()) frame();
+  if (vtk_interval > 0.0 && last_vtk_step != sim.step_index()) vtk_frame();
   checkpoint("final.ckpt");
   progress.finish();
   const auto wall_end = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@ struct HoleformOutput {
   double section_interval = 0.01;     ///< s between section.csv frames
   double section_half_width = 0.005;  ///< m, about the hole's centre plane y = y_hole
   bool vtk = true;                    ///< first and last state of every pass as VTK
+  double vtk_interval = 0.0;          ///< s between VTK frames for an animation; 0 = none
 };
 
 /// The soil bin, when the experiment resizes the bed scene's (docs/holeform.md): the bed scene's

@@ -106,6 +106,8 @@ const KeyTable<HoleformOutput>& holeform_output_keys() {
       number("section_half_width", &S::section_half_width, "m", kPositive,
              "about the hole's centre plane"),
       flag("vtk", &S::vtk, "first and last state of every pass as VTK"),
+      number("vtk_interval", &S::vtk_interval, "s", kNonNegative,
+             "VTK frames of each pass for an animation (tools/animate_pass.py); 0 = none"),
   };
   return table;
 }

@@ -132,6 +132,7 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
   out["interval"] = 0.0;  // particles.csv: the bed before and after
   out["particles_csv"] = true;
   out["vtk"] = x.output.vtk;
+  if (x.output.vtk && x.output.vtk_interval > 0.0) out["vtk_interval"] = x.output.vtk_interval;
   out["forces_interval"] = x.output.forces_interval;
   const double hw = x.output.section_half_width;
   out["section"]["min"] = seq({bed.bin_min.x, layout.hole_centre.y - hw, bed.bin_min.z - 0.01});

@@ -36,7 +36,6 @@ void RunWriter::commit() {
 }
 
 void RunWriter::write_frame(const Simulation& simulation) {
-  const auto& meshes = simulation.meshes();
   if (options_.forces_with_frames) write_forces(simulation);
   if (options_.particles_csv) {
     write_particle_csv_frame(csv_, simulation.time(), simulation.particles(), material_names_);
@@ -44,19 +43,24 @@ void RunWriter::write_frame(const Simulation& simulation) {
     if (!csv_)
       throw InternalError((dir_ / "particles.csv").string() + ": write failed (disk full?)");
   }
-  if (options_.vtk) {
-    char name[64];
-    std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", frames_);
-    write_file_atomically(dir_ / name, particles_vtu(simulation.particles()));
-    pvd_.push_back({simulation.time(), name, 0});
-    if (!meshes.empty()) {
-      std::snprintf(name, sizeof name, "particles/meshes_%06zu.vtp", frames_);
-      write_file_atomically(dir_ / name, meshes_vtp(meshes));
-      pvd_.push_back({simulation.time(), name, 1});
-    }
-    write_file_atomically(dir_ / "particles.pvd", pvd_collection(pvd_));
-  }
+  if (options_.vtk_with_frames) write_vtk_frame(simulation);
   ++frames_;
+}
+
+void RunWriter::write_vtk_frame(const Simulation& simulation) {
+  if (!options_.vtk) return;
+  const auto& meshes = simulation.meshes();
+  char name[64];
+  std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", vtk_frames_);
+  write_file_atomically(dir_ / name, particles_vtu(simulation.particles()));
+  pvd_.push_back({simulation.time(), name, 0});
+  if (!meshes.empty()) {
+    std::snprintf(name, sizeof name, "particles/meshes_%06zu.vtp", vtk_frames_);
+    write_file_atomically(dir_ / name, meshes_vtp(meshes));
+    pvd_.push_back({simulation.time(), name, 1});
+  }
+  write_file_atomically(dir_ / "particles.pvd", pvd_collection(pvd_));
+  ++vtk_frames_;
 }
 
 void RunWriter::write_forces(const Simulation& simulation) {

@@ -19,6 +19,7 @@ struct RunWriterOptions {
   bool vtk = false;
   bool forces_csv = true;          ///< only written when the scene has meshes
   bool forces_with_frames = true;  ///< false: forces.csv rows only from write_forces()
+  bool vtk_with_frames = true;     ///< false: VTK frames only from write_vtk_frame()
   bool section = false;  ///< DIR/section.csv, frames of the particles in [section_min, max]
   Vec3 section_min, section_max;
 };
@@ -41,6 +42,8 @@ class RunWriter {
   void write_forces(const Simulation& simulation);
   /// Appends the particles inside the section box to DIR/section.csv.
   void write_section(const Simulation& simulation);
+  /// Appends the particles (and meshes) as a VTK frame to DIR/particles.pvd (with vtk).
+  void write_vtk_frame(const Simulation& simulation);
   /// With meshes, their outline in the section (DIR/section_meshes.csv) at the same times.
   void write_section_meshes(const Simulation& simulation);
   void write_run_json(const nlohmann::json& record) const;
@@ -56,6 +59,7 @@ class RunWriter {
   std::ofstream csv_, forces_, section_, section_meshes_;
   std::vector<PvdEntry> pvd_;
   std::size_t frames_ = 0;
+  std::size_t vtk_frames_ = 0;
 };
 
 }  // namespace clod

@@ -328,6 +328,8 @@ const KeyTable<OutputSpec>& output_keys() {
              "time between checkpoints; 0 = the final one only"),
       number("forces_interval", &S::forces_interval, "s", kNonNegative,
              "time between forces.csv rows; 0 = every frame"),
+      number("vtk_interval", &S::vtk_interval, "s", kNonNegative,
+             "time between VTK frames (an animation); 0 = with every frame"),
       by_hand<S>("section", "-", "none", "a slab written more often (output.section)"),
   };
   return table;

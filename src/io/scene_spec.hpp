@@ -171,6 +171,7 @@ struct OutputSpec {
   bool forces_csv = true;            ///< DIR/forces.csv: wrench on every mesh at every frame
   std::optional<SectionSpec> section;
   double forces_interval = 0.0;  ///< s between forces.csv rows; 0 = at every frame
+  double vtk_interval = 0.0;     ///< s between VTK frames; 0 = with every frame of `interval`
 
   bool operator==(const OutputSpec&) const = default;
 };

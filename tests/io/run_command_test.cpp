@@ -80,6 +80,30 @@ TEST(RunCommand, WallSceneWritesVtkSeries) {
   fs::remove_all(out);
 }
 
+TEST(RunCommand, VtkFramesOnTheirOwnSchedule) {
+  // vtk_interval: VTK frames every 5e-5 s (0, 5e-5, ..., 2e-4: five) while particles.csv keeps
+  // its own frames (the first and last state only).
+  const fs::path out = scratch("vtk_interval");
+  ASSERT_EQ(run(std::string(CLOD_SOURCE_DIR) + "/scenes/examples/head_on_glass_wall.yaml --out " +
+                out.string() + " --set output.interval=0 --set output.vtk_interval=5.0e-5"),
+            0);
+  const std::string pvd = read(out / "particles.pvd");
+  std::size_t frames = 0;
+  for (std::size_t at = pvd.find("particles_"); at != std::string::npos;
+       at = pvd.find("particles_", at + 1))
+    ++frames;
+  EXPECT_EQ(frames, 5u) << pvd;
+  EXPECT_TRUE(fs::exists(out / "particles" / "particles_000004.vtu"));
+  EXPECT_FALSE(fs::exists(out / "particles" / "particles_000005.vtu"));
+  EXPECT_NE(pvd.find("timestep=\"0.0002"), std::string::npos) << pvd;
+  std::ifstream csv(out / "particles.csv");
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 1u + 2u * 2u);  // header, two particles at the first and the last state
+  fs::remove_all(out);
+}
+
 TEST(RunCommand, BadSceneExitsBeforeWritingAnything) {
   const fs::path dir = scratch("bad");
   fs::create_directories(dir);

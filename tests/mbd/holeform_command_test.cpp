@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -392,4 +393,40 @@ TEST(HoleformCommand, SensitivityRunsADesignOverTheUnknownsAndTheMainJobPrintsIt
   ASSERT_EQ(status, 0) << log;
   EXPECT_NE(log.find("Sensitivity to the unknowns"), std::string::npos) << log;
   EXPECT_EQ(read_json(out / "metrics.json")["sensitivity"], v);
+}
+
+TEST(HoleformCommand, APassWithVtkFramesIsAnimatedByParaView) {
+  // output.vtk_interval gives the pass VTK frames; tools/animate_pass.py (pvpython, under
+  // xvfb-run without a display) renders one picture per frame. Skipped where ParaView is not
+  // installed (it is optional: apt-get install paraview xvfb).
+  if (std::system("command -v pvpython > /dev/null && command -v xvfb-run > /dev/null") != 0)
+    GTEST_SKIP() << "pvpython or xvfb-run not installed";
+  const fs::path out = fs::path(testing::TempDir()) / "holeform_animation";
+  fs::remove_all(out);
+  const std::string experiment =
+      std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
+  int status = 0;
+  std::string log = run("holeform " + experiment + " --out " + out.string() +
+                            " --device square --set output.vtk=true --set output.vtk_interval=0.1"
+                            " --no-report -j 2",
+                        status);
+  ASSERT_EQ(status, 0) << log;
+  std::size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "square" / "particles"))
+    frames += e.path().filename().string().rfind("particles_", 0) == 0 ? 1 : 0;
+  EXPECT_GE(frames, 4u);  // 0, 0.1, 0.2, 0.3 s and the last state
+  const std::string command = "xvfb-run -a pvpython " + std::string(CLOD_SOURCE_DIR) +
+                              "/tools/animate_pass.py " + (out / "square").string() +
+                              " --size 320 180 > " + (out / "animate.log").string() + " 2>&1";
+  // xvfb-run -a can hand out a display whose server is still going down from a run just before
+  // ("bad X server connection"): that race is the X server's, so it gets three tries.
+  int rendered = -1;
+  for (int attempt = 0; attempt < 3 && rendered != 0; ++attempt)
+    rendered = std::system(command.c_str());
+  ASSERT_EQ(rendered, 0) << command;
+  for (std::size_t k = 0; k < frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "pass_%04zu.png", k);
+    EXPECT_GT(fs::file_size(out / "square" / "animation" / name), 1000u) << name;
+  }
 }
