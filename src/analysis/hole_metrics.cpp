@@ -105,13 +105,17 @@ double bed_surface_height(const std::vector<BedParticle>& bed) {
 }
 
 DisturbanceMetrics measure_disturbance(const std::vector<BedParticle>& before,
-                                       const std::vector<BedParticle>& after, double threshold) {
+                                       const std::vector<BedParticle>& after, double threshold,
+                                       const std::vector<BedParticle>* reference) {
   DisturbanceMetrics m;
   m.threshold = threshold;
   const double d = mean_diameter(before);
   const double surface = bed_surface_height(before);
-  std::unordered_map<std::int64_t, std::size_t> index;
+  std::unordered_map<std::int64_t, std::size_t> index, in_reference;
   for (std::size_t k = 0; k < before.size(); ++k) index.emplace(before[k].id, k);
+  if (reference != nullptr) {
+    for (std::size_t k = 0; k < reference->size(); ++k) in_reference.emplace((*reference)[k].id, k);
+  }
 
   // Interface between the lower and middle layers: halfway between the top of the lower
   // layer's particles and the bottom of the middle layer's (robust percentiles).
@@ -129,7 +133,9 @@ DisturbanceMetrics measure_disturbance(const std::vector<BedParticle>& before,
     const auto it = index.find(p.id);
     if (it == index.end()) continue;
     const BedParticle& q = before[it->second];
-    if (norm(p.position - q.position) > threshold) {
+    const auto r = reference != nullptr ? in_reference.find(p.id) : in_reference.end();
+    const Vec3 from = r != in_reference.end() ? (*reference)[r->second].position : q.position;
+    if (norm(p.position - from) > threshold) {
       ++m.displaced;
       m.ids.push_back(p.id);
       top.emplace_back(q.position.x, q.position.y);
@@ -290,6 +296,25 @@ ZoneBox disturbed_box(const DisturbanceMetrics& d) {
 ZoneBox hole_box(const SurfaceMetrics& s) {
   if (s.hole_length <= 0.0) return {0.0, -1.0, 0.0, -1.0, 0.0};
   return {s.hole_min_x, s.hole_max_x, s.hole_min_y, s.hole_max_y, s.surface - s.hole_depth};
+}
+
+BedCreep measure_creep(const std::vector<BedParticle>& before,
+                       const std::vector<BedParticle>& after, double threshold) {
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t k = 0; k < before.size(); ++k) index.emplace(before[k].id, k);
+  std::vector<double> moved;
+  for (const BedParticle& p : after) {
+    const auto it = index.find(p.id);
+    if (it != index.end()) moved.push_back(norm(p.position - before[it->second].position));
+  }
+  BedCreep c;
+  if (moved.empty()) return c;
+  std::size_t over = 0;
+  for (const double m : moved) over += m > threshold ? 1 : 0;
+  c.fraction_over = static_cast<double>(over) / static_cast<double>(moved.size());
+  c.median = percentile(moved, 0.5);
+  c.p90 = percentile(moved, 0.9);
+  return c;
 }
 
 }  // namespace clod

@@ -253,6 +253,35 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
       settled.size(), 1e3 * bed.surface, layout.enter_time, x.seeder.bottom_time, layout.exit_time,
       layout.start_time, layout.end_time);
 
+  // The blank pass: the bed run as long without the seeder, once per bed. Its end state is where
+  // the soil would be without a tool; a bed that is not quite at rest creeps meanwhile, and the
+  // disturbance is measured from there (docs/holeform.md).
+  const fs::path blank_dir = out / "blank";
+  {
+    const DevicePass& first_pass = passes.front();
+    const std::string blank = blank_scene_yaml(pass_scene_yaml(
+        x, bed, *first_pass.device, first_pass.seeder, first_pass.layout, "seeder.xml"));
+    const bool same = fs::exists(blank_dir / "blank.yaml") &&
+                      read_text(blank_dir / "blank.yaml") == blank && finished_run(blank_dir);
+    if (same) {
+      std::printf("clod holeform: blank pass already done\n");
+    } else {
+      fs::create_directories(blank_dir);
+      write_file_atomically(blank_dir / "blank.yaml", blank);
+      std::printf("clod holeform: the blank pass (the bed without the seeder) ...\n");
+      std::fflush(stdout);
+      run_clod((blank_dir / "blank.yaml").string(), blank_dir, threads, out / "blank.log");
+    }
+  }
+  const std::vector<BedParticle> blank_end =
+      to_bed(read_particle_csv_last_time((blank_dir / "particles.csv").string()));
+  const BedCreep creep = measure_creep(settled, blank_end, x.analysis.displacement_threshold);
+  std::printf(
+      "  the bed's own creep over the pass: median %.2f mm, 90th percentile %.2f mm; %.1f %% of "
+      "the particles move more than the %.1f mm disturbance threshold without any tool\n",
+      1e3 * creep.median, 1e3 * creep.p90, 100.0 * creep.fraction_over,
+      1e3 * x.analysis.displacement_threshold);
+
   nlohmann::json all;
   all["clod_version"] = kVersion;
   all["git_revision"] = kGitRevision;
@@ -267,7 +296,12 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
                 {"bulk_density", density.bulk_density},
                 {"solid_fraction", density.solid_fraction},
                 {"particle_density", density.particle_density},
-                {"study_field_density", 1370.0}};
+                {"study_field_density", 1370.0},
+                {"creep",
+                 {{"median", creep.median},
+                  {"p90", creep.p90},
+                  {"fraction_over_threshold", creep.fraction_over},
+                  {"blank", "blank"}}}};
   std::printf(
       "  bed bulk density %.0f kg/m^3 (solid fraction %.3f of %.0f kg/m^3 particles; the study's "
       "field soil: 1370 kg/m^3)\n",
@@ -316,7 +350,7 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
       std::fflush(stdout);
       run_clod((dir / "pass.yaml").string(), dir, threads, dir / "run.log");
     }
-    nlohmann::json m = measure_pass(dir.string(), *device, x, device_layout);
+    nlohmann::json m = measure_pass(dir.string(), *device, x, device_layout, blank_dir.string());
     for (const auto& [what, key] : {std::pair{"disturbed zone", m["disturbance"]["reaches"]},
                                     std::pair{"hole", m["surface"]["hole"]["reaches"]}}) {
       if (key.empty()) continue;

@@ -50,6 +50,7 @@ SeederParams seeder_for_device(const SeederParams& seeder, const HoleformDevice&
 
 bool valid_device_name(const std::string& name) {
   if (name.empty() || name.front() == '.' || name == "bed" || name == "figures") return false;
+  if (name == "blank" || name == "sensitivity") return false;
   if (name.rfind("replicate-", 0) == 0) return false;  // the replicates' folders
   for (const char c : name) {
     const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';

@@ -40,7 +40,7 @@ void make_device_mesh(HoleformDevice& device);
 SeederParams seeder_for_device(const SeederParams& seeder, const HoleformDevice& device);
 
 /// A name usable as a folder: letters, digits, '-', '_', '.', not starting with '.', and not one
-/// of the experiment folder's own entries (bed, figures, replicate-K).
+/// of the experiment folder's own entries (bed, blank, figures, sensitivity, replicate-K).
 bool valid_device_name(const std::string& name);
 
 }  // namespace clod

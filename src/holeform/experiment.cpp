@@ -63,7 +63,7 @@ HoleformDevice read_device(const YamlReader& d, const SeederParams& seeder,
   if (!valid_device_name(name)) {
     d.fail("name", "'" + name +
                        "' is not usable as a folder name: use letters, digits, '-', '_' and '.', "
-                       "and not bed, figures or replicate-K");
+                       "and not bed, blank, figures, sensitivity or replicate-K");
   }
   std::string study;
   if (d.has("study")) {

@@ -156,7 +156,8 @@ nlohmann::json device_json(const HoleformDevice& device, double insertion_depth)
 }
 
 nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
-                            const HoleformExperiment& x, const SeederLayout& layout) {
+                            const HoleformExperiment& x, const SeederLayout& layout,
+                            const std::string& blank_dir) {
   const std::filesystem::path dir(run_dir);
   const double offset = layout.start_time;
   nlohmann::json m;
@@ -259,10 +260,20 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
   const auto frames = read_frames(dir / "particles.csv");
   const auto& before = frames.begin()->second;
   const auto& after = frames.rbegin()->second;
-  const DisturbanceMetrics d =
-      measure_disturbance(before, after, x.analysis.displacement_threshold);
+  // Where the soil would be without the tool: the blank pass's end (the bed creeps), or else
+  // the bed as the pass found it.
+  std::vector<BedParticle> blank;
+  if (!blank_dir.empty()) {
+    const auto blank_frames = read_frames(std::filesystem::path(blank_dir) / "particles.csv");
+    blank = blank_frames.rbegin()->second;
+  }
+  const std::vector<BedParticle>& untouched = blank.empty() ? before : blank;
+  const DisturbanceMetrics d = measure_disturbance(before, after, x.analysis.displacement_threshold,
+                                                   blank.empty() ? nullptr : &blank);
   m["particles"] = before.size();
   m["disturbance"] = {{"threshold", d.threshold},
+                      {"reference", blank.empty() ? "the bed before the pass"
+                                                  : "the blank pass (the bed without the tool)"},
                       {"displaced", d.displaced},
                       {"top_view",
                        {{"length", d.top.length},
@@ -286,7 +297,7 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
   m["layer_mixing"] = {{"lower_layer_top", d.lower_layer_top},
                        {"upper_into_lower", d.upper_into_lower},
                        {"middle_into_lower", d.middle_into_lower}};
-  const SurfaceMetrics s = measure_surface(before, after, layout.hole_centre);
+  const SurfaceMetrics s = measure_surface(untouched, after, layout.hole_centre);
   m["surface"] = {{"original", s.surface},
                   {"hole",
                    {{"length", s.hole_length},

@@ -23,7 +23,10 @@ StudyValues study_values(const std::string& device);
 /// it within the insertion depth of its tip (geometry/immersion).
 nlohmann::json device_json(const HoleformDevice& device, double insertion_depth);
 
+/// `blank_dir`: a blank pass over the same bed (blank_scene_yaml), whose end state the
+/// disturbance and the surface are measured against; empty: against the bed before the pass.
 nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
-                            const HoleformExperiment& x, const SeederLayout& layout);
+                            const HoleformExperiment& x, const SeederLayout& layout,
+                            const std::string& blank_dir = {});
 
 }  // namespace clod

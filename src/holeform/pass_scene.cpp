@@ -148,4 +148,22 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
          " s on the study's clock.\n" + e.c_str() + "\n";
 }
 
+std::string blank_scene_yaml(const std::string& pass_yaml) {
+  YAML::Node root = YAML::Load(pass_yaml);
+  root.remove("meshes");
+  root.remove("mechanism");
+  YAML::Node out = root["output"];
+  out.remove("section");
+  out.remove("forces_interval");
+  out.remove("vtk_interval");
+  out["vtk"] = false;
+  out["forces_csv"] = false;
+  YAML::Emitter e;
+  e << root;
+  return std::string(
+             "# Blank pass, written by clod holeform: the bed of a pass, run as long without the "
+             "seeder,\n# so that the bed's own creep can be told from the tool's disturbance.\n") +
+         e.c_str() + "\n";
+}
+
 }  // namespace clod

@@ -35,4 +35,10 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
                             const HoleformDevice& device, const SeederParams& seeder,
                             const SeederLayout& layout, const std::string& mjcf_file);
 
+/// The blank pass of a pass scene: the same bed, walls, time step and duration without the
+/// seeder (no meshes, no mechanism), writing the bed before and after only. A bed that is not
+/// at rest creeps during a pass; the blank's end state is where the soil would be without the
+/// tool, the reference the disturbance is measured from.
+std::string blank_scene_yaml(const std::string& pass_yaml);
+
 }  // namespace clod
