@@ -259,8 +259,9 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
   const fs::path blank_dir = out / "blank";
   {
     const DevicePass& first_pass = passes.front();
-    const std::string blank = blank_scene_yaml(pass_scene_yaml(
-        x, bed, *first_pass.device, first_pass.seeder, first_pass.layout, "seeder.xml"));
+    const std::string blank =
+        blank_scene_yaml(pass_scene_yaml(x, bed, *first_pass.device, first_pass.seeder,
+                                         first_pass.layout, "seeder.xml", blank_dir.string()));
     const bool same = fs::exists(blank_dir / "blank.yaml") &&
                       read_text(blank_dir / "blank.yaml") == blank && finished_run(blank_dir);
     if (same) {
@@ -329,7 +330,8 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
     const fs::path dir = out / device->name;
     fs::create_directories(dir);
     const std::string mjcf = seeder_mjcf(seeder, device_layout);
-    const std::string scene = pass_scene_yaml(x, bed, *device, seeder, device_layout, "seeder.xml");
+    const std::string scene =
+        pass_scene_yaml(x, bed, *device, seeder, device_layout, "seeder.xml", dir.string());
     // An STL device's punch travels with the pass (in the punch frame, exact ASCII), so that
     // the folder records what ran and a changed file counts as a changed input.
     const std::string punch_stl =

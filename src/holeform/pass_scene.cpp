@@ -47,7 +47,8 @@ BedInfo describe_bed(const std::string& bed_scene, const std::string& bed_csv) {
 
 std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
                             const HoleformDevice& device, const SeederParams& p,
-                            const SeederLayout& layout, const std::string& mjcf_file) {
+                            const SeederLayout& layout, const std::string& mjcf_file,
+                            const std::string& scene_dir) {
   const YAML::Node source = YAML::LoadFile(bed.scene_file);
   YAML::Node root;
   YAML::Node sim;
@@ -125,7 +126,12 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
   root["mechanism"] = mechanism;
 
   YAML::Node particles;
-  particles["csv"] = bed.csv;
+  // Relative to the folder the scene is written in, so that a run folder can be moved whole.
+  particles["csv"] = scene_dir.empty()
+                         ? bed.csv
+                         : std::filesystem::relative(std::filesystem::absolute(bed.csv),
+                                                     std::filesystem::absolute(scene_dir))
+                               .generic_string();
   root["particles"].push_back(particles);
 
   YAML::Node out;

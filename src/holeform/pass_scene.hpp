@@ -30,10 +30,13 @@ inline constexpr const char* kPassPunchStl = "punch.stl";
 /// YAML text of the pass scene for one device, on the seeder `seeder` (the experiment's, with
 /// the device's envelope: seeder_for_device) laid out as `layout`; `mjcf_file` is written beside
 /// it. A generated punch is written as a shape with every parameter of its reading; an STL
-/// device as `stl: punch.stl` (kPassPunchStl).
+/// device as `stl: punch.stl` (kPassPunchStl). The bed's particles file is written relative to
+/// `scene_dir`, the folder the scene goes in (absolute if that is empty), so that the experiment
+/// folder can be moved.
 std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
                             const HoleformDevice& device, const SeederParams& seeder,
-                            const SeederLayout& layout, const std::string& mjcf_file);
+                            const SeederLayout& layout, const std::string& mjcf_file,
+                            const std::string& scene_dir = {});
 
 /// The blank pass of a pass scene: the same bed, walls, time step and duration without the
 /// seeder (no meshes, no mechanism), writing the bed before and after only. A bed that is not

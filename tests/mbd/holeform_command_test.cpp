@@ -350,6 +350,24 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   ASSERT_EQ(status, 0) << again;
   EXPECT_EQ(again.find("running the pass"), std::string::npos) << again;
   EXPECT_EQ(again.find("building the bed"), std::string::npos) << again;
+  // The folder can be moved: its passes name the bed relative to themselves, so nothing is run
+  // again in the new place.
+  std::ifstream pass_file(out / "cone" / "pass.yaml");
+  std::stringstream pass_text;
+  pass_text << pass_file.rdbuf();
+  EXPECT_NE(pass_text.str().find("csv: ../bed/particles.csv"), std::string::npos)
+      << pass_text.str();
+  const fs::path moved = out.string() + "_moved";
+  fs::remove_all(moved);
+  fs::rename(out, moved);
+  const std::string there =
+      run("holeform " + experiment + " --out " + moved.string() +
+              " --set devices=[square,cone,bionic] --replicates 2 -j 2 --no-report",
+          status);
+  ASSERT_EQ(status, 0) << there;
+  EXPECT_EQ(there.find("running the pass"), std::string::npos) << there;
+  EXPECT_EQ(there.find("building the bed"), std::string::npos) << there;
+  fs::rename(moved, out);
   // --bed gives one bed to every replicate: refused.
   const std::string both = run(args + " --bed " + (out / "bed" / "particles.csv").string(), status);
   EXPECT_EQ(WEXITSTATUS(status), 2) << both;
