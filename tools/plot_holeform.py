@@ -712,6 +712,16 @@ def caveats(folder, metrics, devices, setups):
         lines.append("- **Bin boundaries.** " + "; ".join(reached).capitalize() + ". There the bin confines the "
                      "soil, so those measures are the bin's as much as the device's: a larger or deeper bin "
                      "(`bin:` in the experiment) tells how much.")
+    creep = metrics["bed"].get("creep")
+    if creep:
+        text = (f"- **Creep.** Without any tool (the blank pass) the bed moves by a median "
+                f"{1e3 * creep['median']:.2f} mm during a pass (90th percentile {1e3 * creep['p90']:.2f} mm); "
+                f"{100 * creep['fraction_over_threshold']:.1f} % of its particles move more than the disturbance "
+                "threshold.")
+        if creep["fraction_over_threshold"] > 0.01:
+            text += (" The bed is not at rest, so the disturbed zone, its areas and the layer mixing count that "
+                     "creep as well as the device's work; the force, the jaw and the hole are the device's.")
+        lines.append(text)
     if "bulk_density" in metrics["bed"] and "study_field_density" in metrics["bed"]:
         lines.append(f"- **Density.** The settled bed's bulk density is {metrics['bed']['bulk_density']:.0f} "
                      f"kg/m³ (solid fraction {metrics['bed']['solid_fraction']:.3f}); the study's field soil: "

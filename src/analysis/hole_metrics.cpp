@@ -105,17 +105,13 @@ double bed_surface_height(const std::vector<BedParticle>& bed) {
 }
 
 DisturbanceMetrics measure_disturbance(const std::vector<BedParticle>& before,
-                                       const std::vector<BedParticle>& after, double threshold,
-                                       const std::vector<BedParticle>* reference) {
+                                       const std::vector<BedParticle>& after, double threshold) {
   DisturbanceMetrics m;
   m.threshold = threshold;
   const double d = mean_diameter(before);
   const double surface = bed_surface_height(before);
-  std::unordered_map<std::int64_t, std::size_t> index, in_reference;
+  std::unordered_map<std::int64_t, std::size_t> index;
   for (std::size_t k = 0; k < before.size(); ++k) index.emplace(before[k].id, k);
-  if (reference != nullptr) {
-    for (std::size_t k = 0; k < reference->size(); ++k) in_reference.emplace((*reference)[k].id, k);
-  }
 
   // Interface between the lower and middle layers: halfway between the top of the lower
   // layer's particles and the bottom of the middle layer's (robust percentiles).
@@ -133,9 +129,7 @@ DisturbanceMetrics measure_disturbance(const std::vector<BedParticle>& before,
     const auto it = index.find(p.id);
     if (it == index.end()) continue;
     const BedParticle& q = before[it->second];
-    const auto r = reference != nullptr ? in_reference.find(p.id) : in_reference.end();
-    const Vec3 from = r != in_reference.end() ? (*reference)[r->second].position : q.position;
-    if (norm(p.position - from) > threshold) {
+    if (norm(p.position - q.position) > threshold) {
       ++m.displaced;
       m.ids.push_back(p.id);
       top.emplace_back(q.position.x, q.position.y);

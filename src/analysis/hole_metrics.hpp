@@ -55,13 +55,9 @@ struct DisturbanceMetrics {
 };
 
 /// Compares before and after (same ids). Areas are the occupied cells of a grid of one mean
-/// diameter in the view's plane (the study's clipped views), extents from those cells. With a
-/// `reference` (the same bed run as long without the tool), a particle is displaced by how far
-/// it ended from where the reference has it, so that the bed's own creep does not count; the
-/// zones are still drawn where the particles started.
+/// diameter in the view's plane (the study's clipped views), extents from those cells.
 DisturbanceMetrics measure_disturbance(const std::vector<BedParticle>& before,
-                                       const std::vector<BedParticle>& after, double threshold,
-                                       const std::vector<BedParticle>* reference = nullptr);
+                                       const std::vector<BedParticle>& after, double threshold);
 
 /// How much a bed moves on its own: the median and 90th percentile of the displacement from
 /// `before` to `after` (m) and the fraction of particles moved more than `threshold`.

@@ -274,14 +274,20 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
       run_clod((blank_dir / "blank.yaml").string(), blank_dir, threads, out / "blank.log");
     }
   }
-  const std::vector<BedParticle> blank_end =
-      to_bed(read_particle_csv_last_time((blank_dir / "particles.csv").string()));
-  const BedCreep creep = measure_creep(settled, blank_end, x.analysis.displacement_threshold);
+  // Over the blank's own frames: a pass numbers the bed's particles afresh.
+  const BedCreep creep = measure_blank_creep(blank_dir.string(), x.analysis.displacement_threshold);
   std::printf(
       "  the bed's own creep over the pass: median %.2f mm, 90th percentile %.2f mm; %.1f %% of "
       "the particles move more than the %.1f mm disturbance threshold without any tool\n",
       1e3 * creep.median, 1e3 * creep.p90, 100.0 * creep.fraction_over,
       1e3 * x.analysis.displacement_threshold);
+  if (creep.fraction_over > 0.01) {
+    std::printf(
+        "warning: the bed is not at rest: without any tool %.0f %% of it moves more than the "
+        "disturbance threshold during a pass, so the disturbed zone and the layer mixing "
+        "measure that creep as much as the device (docs/holeform.md, \"A bed that creeps\")\n",
+        100.0 * creep.fraction_over);
+  }
 
   nlohmann::json all;
   all["clod_version"] = kVersion;

@@ -155,6 +155,11 @@ nlohmann::json device_json(const HoleformDevice& device, double insertion_depth)
   return j;
 }
 
+BedCreep measure_blank_creep(const std::string& blank_dir, double threshold) {
+  const auto frames = read_frames(std::filesystem::path(blank_dir) / "particles.csv");
+  return measure_creep(frames.begin()->second, frames.rbegin()->second, threshold);
+}
+
 nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& device,
                             const HoleformExperiment& x, const SeederLayout& layout,
                             const std::string& blank_dir) {
@@ -268,12 +273,14 @@ nlohmann::json measure_pass(const std::string& run_dir, const HoleformDevice& de
     blank = blank_frames.rbegin()->second;
   }
   const std::vector<BedParticle>& untouched = blank.empty() ? before : blank;
-  const DisturbanceMetrics d = measure_disturbance(before, after, x.analysis.displacement_threshold,
-                                                   blank.empty() ? nullptr : &blank);
+  // Displacements are from the bed before the pass. Not from the blank's end state: a creeping
+  // bed's particles ratchet at random, so the pass and the blank part ways everywhere (on the
+  // scaled bed a median 3.2 mm between them after a pass, more than the 2.8 mm from before); the
+  // blank tells how much of the displacement is creep (bed.creep) instead.
+  const DisturbanceMetrics d =
+      measure_disturbance(before, after, x.analysis.displacement_threshold);
   m["particles"] = before.size();
   m["disturbance"] = {{"threshold", d.threshold},
-                      {"reference", blank.empty() ? "the bed before the pass"
-                                                  : "the blank pass (the bed without the tool)"},
                       {"displaced", d.displaced},
                       {"top_view",
                        {{"length", d.top.length},

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "analysis/hole_metrics.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/seeder.hpp"
 
@@ -22,6 +23,10 @@ StudyValues study_values(const std::string& device);
 /// The device itself: its kind and parameters (or STL file), envelope, volume and the part of
 /// it within the insertion depth of its tip (geometry/immersion).
 nlohmann::json device_json(const HoleformDevice& device, double insertion_depth);
+
+/// The bed's own creep over a blank pass (its particles.csv: the bed before and after, with the
+/// ids of the pass runs).
+BedCreep measure_blank_creep(const std::string& blank_dir, double threshold);
 
 /// `blank_dir`: a blank pass over the same bed (blank_scene_yaml), whose end state the
 /// disturbance and the surface are measured against; empty: against the bed before the pass.

@@ -107,32 +107,21 @@ TEST(HoleMetrics, ZonesThatReachTheBinsFloorOrWallsAreNamed) {
           .empty());
 }
 
-TEST(HoleMetrics, ABedThatCreepsIsMeasuredAgainstTheBlankPass) {
-  // The whole bed creeps 3 mm along x during the pass (more than the 2 mm threshold); the tool
-  // also lifts one 4 x 3 column by 10 mm. Against the bed before the pass every particle is
-  // displaced; against the blank pass (the same creep without the tool) only the column.
+TEST(HoleMetrics, CreepIsTheBedsOwnDisplacement) {
+  // The whole bed creeps 3 mm along x, one column by 10 mm: the median and the 90th percentile
+  // are the creep's, the fraction over 2 mm all of it.
   const auto before = flat_bed();
-  auto blank = before, after = before;
-  int lifted = 0;
+  auto after = before;
   for (std::size_t k = 0; k < before.size(); ++k) {
-    blank[k].position.x += 0.003;
     after[k].position.x += 0.003;
-    const Vec3 p = before[k].position;
-    if (p.x > 0.040 && p.x < 0.048 && p.y > 0.016 && p.y < 0.022 && p.z > 0.008) {
-      after[k].position.z += 0.010;
-      ++lifted;
-    }
+    if (k < 10) after[k].position.z += 0.010;
   }
-  ASSERT_EQ(lifted, 4 * 3);
-  EXPECT_EQ(measure_disturbance(before, after, 0.002).displaced, before.size());
-  const DisturbanceMetrics d = measure_disturbance(before, after, 0.002, &blank);
-  EXPECT_EQ(d.displaced, 12u);
-  EXPECT_NEAR(d.top.min_a, 0.041, 1e-12);  // where the column started, not where it crept to
-  const BedCreep c = measure_creep(before, blank, 0.002);
+  const BedCreep c = measure_creep(before, after, 0.002);
   EXPECT_NEAR(c.median, 0.003, 1e-12);
   EXPECT_NEAR(c.p90, 0.003, 1e-12);
   EXPECT_DOUBLE_EQ(c.fraction_over, 1.0);
   EXPECT_DOUBLE_EQ(measure_creep(before, before, 0.002).fraction_over, 0.0);
+  EXPECT_NEAR(measure_creep(before, after, 0.005).fraction_over, 10.0 / before.size(), 1e-15);
 }
 
 TEST(HoleMetrics, SpeedsInTheBedAndAboveItAreApart) {

@@ -286,14 +286,13 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   ASSERT_EQ(status, 0) << log;
   EXPECT_EQ(read_json(out / "bed" / "run.json")["seed"].get<int>(), 5);
   EXPECT_EQ(read_json(out / "replicate-2" / "bed" / "run.json")["seed"].get<int>(), 6);
-  // Each bed's blank pass (no seeder) is the reference of its disturbance.
+  // Each bed's blank pass (no seeder) measures the bed's own creep.
   EXPECT_EQ(read_json(out / "blank" / "run.json")["status"], "finished");
   EXPECT_TRUE(fs::exists(out / "replicate-2" / "blank" / "particles.csv"));
   const nlohmann::json all = read_json(out / "metrics.json");
   EXPECT_EQ(all["replicates"]["count"].get<int>(), 2);
   EXPECT_GE(all["bed"]["creep"]["median"].get<double>(), 0.0);
-  EXPECT_NE(all["devices"]["cone"]["disturbance"]["reference"].get<std::string>().find("blank"),
-            std::string::npos);
+  EXPECT_LE(all["bed"]["creep"]["fraction_over_threshold"].get<double>(), 1.0);
   EXPECT_EQ(all["replicates"]["bed_seeds"], nlohmann::json::parse("[5, 6]"));
   const nlohmann::json second = read_json(out / "replicate-2" / "metrics.json");
   const nlohmann::json& force = all["orderings"][0];
