@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <limits>
 #include <map>
 
@@ -21,122 +20,76 @@ std::string fixed(double v, int digits) {
   return b;
 }
 
-/// A number of metrics.json; NaN where it is null or missing (an event that did not happen).
-double number(const json& m, std::initializer_list<const char*> path) {
-  const json* node = &m;
-  for (const char* key : path) {
-    if (!node->is_object() || !node->contains(key)) return kNaN;
-    node = &(*node)[key];
-  }
-  return node->is_number() ? node->get<double>() : kNaN;
+/// A number of metrics.json at a JSON pointer; NaN where it is null or missing (an event that
+/// did not happen).
+double number(const json& m, const std::string& pointer) {
+  const json::json_pointer at(pointer);
+  if (!m.contains(at)) return kNaN;
+  const json& node = m.at(at);
+  return node.is_number() ? node.get<double>() : kNaN;
 }
 
 struct Metric {
   std::string name;
-  std::string unit;  ///< as the table and the orderings print it
-  std::function<double(const json&)> value;
-  const char* study_key;  ///< in the device's "study" object, or nullptr
+  std::string unit;                   ///< as the table and the orderings print it
+  std::vector<std::string> pointers;  ///< into a device's metrics; the value is their sum
+  double scale;                       ///< from metrics.json's SI to `unit`
+  const char* study_key;              ///< in the device's "study" object, or nullptr
   int digits;
-};
 
-double mixed_into_lower(const json& m) {
-  return number(m, {"layer_mixing", "upper_into_lower"}) +
-         number(m, {"layer_mixing", "middle_into_lower"});
-}
+  double value(const json& m) const {
+    double sum = 0.0;
+    for (const std::string& p : pointers) sum += number(m, p);
+    return scale * sum;
+  }
+};
 
 const std::vector<Metric>& table_metrics() {
   static const std::vector<Metric> metrics = {
-      {"max resultant force on the device", "N",
-       [](const json& m) {
-         return number(m, {"force", "device", "max"});
-       },
-       "max_force", 2},
-      {"time of max force", "s",
-       [](const json& m) {
-         return number(m, {"force", "device", "time"});
-       },
-       nullptr, 3},
-      {"jaw opens at", "s",
-       [](const json& m) {
-         return number(m, {"jaw", "opens"});
-       },
-       nullptr, 3},
-      {"jaw closes at", "s",
-       [](const json& m) {
-         return number(m, {"jaw", "closes"});
-       },
-       nullptr, 3},
-      {"soil opening torque on the shut jaw, max", "N m",
-       [](const json& m) {
-         return number(m, {"jaw", "soil_torque", "max_while_shut"});
-       },
-       nullptr, 4},
-      {"jaw pre-tension", "N m",
-       [](const json& m) {
-         return number(m, {"jaw", "pretension"});
-       },
-       nullptr, 4},
-      {"max jaw angle", "deg",
-       [](const json& m) {
-         return number(m, {"jaw", "max_angle_deg"});
-       },
-       nullptr, 1},
-      {"max particle speed at jaw opening", "m/s",
-       [](const json& m) {
-         return number(m, {"velocity", "at_jaw_open", "max_speed"});
-       },
-       "max_speed_at_jaw_open", 3},
-      {"max particle speed as the punch leaves", "m/s",
-       [](const json& m) {
-         return number(m, {"velocity", "at_exit", "max_speed"});
-       },
-       "max_speed_at_exit", 3},
-      {"max speed above the surface (on the tool, in flight) as the punch leaves", "m/s",
-       [](const json& m) {
-         return number(m, {"velocity", "at_exit", "above_surface", "max_speed"});
-       },
-       nullptr, 3},
-      {"displaced particles", "",
-       [](const json& m) {
-         return number(m, {"disturbance", "displaced"});
-       },
-       nullptr, 0},
-      {"disturbed area, top view", "mm^2",
-       [](const json& m) {
-         return 1e6 * number(m, {"disturbance", "top_view", "area"});
-       },
-       nullptr, 0},
-      {"disturbed area, side view", "mm^2",
-       [](const json& m) {
-         return 1e6 * number(m, {"disturbance", "side_view", "area"});
-       },
-       nullptr, 0},
-      {"upper + middle particles in the lower layer", "", mixed_into_lower, nullptr, 0},
-      {"hole length", "mm",
-       [](const json& m) {
-         return 1e3 * number(m, {"surface", "hole", "length"});
-       },
-       nullptr, 1},
-      {"hole width", "mm",
-       [](const json& m) {
-         return 1e3 * number(m, {"surface", "hole", "width"});
-       },
-       nullptr, 1},
-      {"hole depth", "mm",
-       [](const json& m) {
-         return 1e3 * number(m, {"surface", "hole", "depth"});
-       },
-       nullptr, 1},
-      {"ridge height behind the hole", "mm",
-       [](const json& m) {
-         return 1e3 * number(m, {"surface", "ridge", "height"});
-       },
-       nullptr, 1},
-      {"ridge length", "mm",
-       [](const json& m) {
-         return 1e3 * number(m, {"surface", "ridge", "length"});
-       },
-       nullptr, 1},
+      {"max resultant force on the device", "N", {"/force/device/max"}, 1.0, "max_force", 2},
+      {"time of max force", "s", {"/force/device/time"}, 1.0, nullptr, 3},
+      {"jaw opens at", "s", {"/jaw/opens"}, 1.0, nullptr, 3},
+      {"jaw closes at", "s", {"/jaw/closes"}, 1.0, nullptr, 3},
+      {"soil opening torque on the shut jaw, max",
+       "N m",
+       {"/jaw/soil_torque/max_while_shut"},
+       1.0,
+       nullptr,
+       4},
+      {"jaw pre-tension", "N m", {"/jaw/pretension"}, 1.0, nullptr, 4},
+      {"max jaw angle", "deg", {"/jaw/max_angle_deg"}, 1.0, nullptr, 1},
+      {"max particle speed at jaw opening",
+       "m/s",
+       {"/velocity/at_jaw_open/max_speed"},
+       1.0,
+       "max_speed_at_jaw_open",
+       3},
+      {"max particle speed as the punch leaves",
+       "m/s",
+       {"/velocity/at_exit/max_speed"},
+       1.0,
+       "max_speed_at_exit",
+       3},
+      {"max speed above the surface (on the tool, in flight) as the punch leaves",
+       "m/s",
+       {"/velocity/at_exit/above_surface/max_speed"},
+       1.0,
+       nullptr,
+       3},
+      {"displaced particles", "", {"/disturbance/displaced"}, 1.0, nullptr, 0},
+      {"disturbed area, top view", "mm^2", {"/disturbance/top_view/area"}, 1e6, nullptr, 0},
+      {"disturbed area, side view", "mm^2", {"/disturbance/side_view/area"}, 1e6, nullptr, 0},
+      {"upper + middle particles in the lower layer",
+       "",
+       {"/layer_mixing/upper_into_lower", "/layer_mixing/middle_into_lower"},
+       1.0,
+       nullptr,
+       0},
+      {"hole length", "mm", {"/surface/hole/length"}, 1e3, nullptr, 1},
+      {"hole width", "mm", {"/surface/hole/width"}, 1e3, nullptr, 1},
+      {"hole depth", "mm", {"/surface/hole/depth"}, 1e3, nullptr, 1},
+      {"ridge height behind the hole", "mm", {"/surface/ridge/height"}, 1e3, nullptr, 1},
+      {"ridge length", "mm", {"/surface/ridge/length"}, 1e3, nullptr, 1},
   };
   return metrics;
 }

@@ -20,6 +20,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::string run(const std::string& args, int& status) {
   // One log per call and test: ctest runs the tests of this file in parallel processes.
   static int calls = 0;
@@ -29,10 +36,7 @@ std::string run(const std::string& args, int& status) {
   const std::string command =
       std::string(CLOD_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_text(log);
 }
 
 nlohmann::json read_json(const fs::path& p) {
@@ -325,25 +329,19 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
             !reaches.empty())
       << log;
   EXPECT_NE(log.find("of 2 replicates"), std::string::npos) << log;
-  std::ifstream table(out / "comparison.md");
-  std::stringstream t;
-  t << table.rdbuf();
-  EXPECT_NE(t.str().find(" ± "), std::string::npos) << t.str();
+  const std::string table = read_text(out / "comparison.md");
+  EXPECT_NE(table.find(" ± "), std::string::npos) << table;
   EXPECT_TRUE(fs::exists(out / "figures" / "orderings.png"));
   EXPECT_TRUE(fs::exists(out / "figures" / "surface_height.png"));
   // The tools' outline in the section, at the section's frames: punch and jaw both cut.
-  std::ifstream outline(out / "square" / "section_meshes.csv");
-  std::stringstream o;
-  o << outline.rdbuf();
-  EXPECT_NE(o.str().find(",punch0,"), std::string::npos);
-  EXPECT_NE(o.str().find(",jaw0,"), std::string::npos);
-  std::ifstream report(out / "report.md");
-  std::stringstream r;
-  r << report.rdbuf();
-  EXPECT_NE(r.str().find("figures/orderings.png"), std::string::npos);
-  EXPECT_NE(r.str().find("Black: the punch's outline"), std::string::npos);
-  EXPECT_NE(r.str().find("2 beds (seeds 5, 6)"), std::string::npos) << r.str();
-  EXPECT_EQ(r.str().find("**Bin boundaries.**") != std::string::npos, !reaches.empty());
+  const std::string outline = read_text(out / "square" / "section_meshes.csv");
+  EXPECT_NE(outline.find(",punch0,"), std::string::npos);
+  EXPECT_NE(outline.find(",jaw0,"), std::string::npos);
+  const std::string report = read_text(out / "report.md");
+  EXPECT_NE(report.find("figures/orderings.png"), std::string::npos);
+  EXPECT_NE(report.find("Black: the punch's outline"), std::string::npos);
+  EXPECT_NE(report.find("2 beds (seeds 5, 6)"), std::string::npos) << report;
+  EXPECT_EQ(report.find("**Bin boundaries.**") != std::string::npos, !reaches.empty());
 
   const std::string again = run(args + " --no-report", status);
   ASSERT_EQ(status, 0) << again;
@@ -351,11 +349,8 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   EXPECT_EQ(again.find("building the bed"), std::string::npos) << again;
   // The folder can be moved: its passes name the bed relative to themselves, so nothing is run
   // again in the new place.
-  std::ifstream pass_file(out / "cone" / "pass.yaml");
-  std::stringstream pass_text;
-  pass_text << pass_file.rdbuf();
-  EXPECT_NE(pass_text.str().find("csv: ../bed/particles.csv"), std::string::npos)
-      << pass_text.str();
+  const std::string pass_text = read_text(out / "cone" / "pass.yaml");
+  EXPECT_NE(pass_text.find("csv: ../bed/particles.csv"), std::string::npos) << pass_text;
   const fs::path moved = out.string() + "_moved";
   fs::remove_all(moved);
   fs::rename(out, moved);
