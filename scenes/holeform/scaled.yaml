@@ -5,6 +5,9 @@
 # Full scale: study.yaml. Every seeder value below is a default (docs/holeform.md says where
 # each comes from); --set seeder.forward_speed=1.0 and the like change one.
 bed: bed_scaled.yaml
+# Two beds (seeds 21 and 22), each passed by every device: every metric as mean ± sd, and each of
+# the study's orderings counted bed by bed (--replicates N changes it).
+replicates: 2
 # The study's three devices in their default readings (docs/shapes.md has each with its
 # picture). Another reading is an entry with a name, such as
 #   {name: bionic-stretched, kind: bionic, mapping: stretched}
