@@ -25,6 +25,12 @@ struct ContactInput {
   double arm_j = 0.0;     ///< distance from j's centre to the contact point (m)
   Vec3 v_rel;             ///< velocity of i's surface relative to j's at the contact point (m/s)
   Vec3 omega_i, omega_j;  ///< angular velocities (rad/s)
+  /// omega_i/|omega_i| and omega_j/|omega_j| (zero without spin), which the `edem` rolling
+  /// torque acts along. The pair loop has them per particle and sets them once per particle
+  /// rather than twice per pair (a square root and a division each); otherwise the law computes
+  /// them from omega_i/_j.
+  Vec3 spin_axis_i, spin_axis_j;
+  bool spin_axes_given = false;
   double rolling_inertia = 0.0;  ///< I_r of the EPSD model (kg m^2)
 };
 
@@ -49,8 +55,8 @@ CLOD_HD bool contact_in_range(const PairParams& p, double overlap, double r_eff,
   return -overlap * overlap * overlap <= p.jkr_range_coef * r_eff;
 }
 
-CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& c,
-                                       ContactHistory& history, double dt) {
+CLOD_HD_INLINE ContactOutput evaluate_contact(const PairParams& p, const ContactInput& c,
+                                              ContactHistory& history, double dt) {
   ContactOutput out;
   if (!contact_in_range(p, c.overlap, c.r_eff, history)) {
     history = ContactHistory{};
@@ -73,7 +79,9 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
     if (s < 0.0) s = jkr_sqrt_contact_radius(jp, jq);
     history.jkr_root = s;
     contact_radius = s * s;
-    repulsive = 4.0 * p.e_star * contact_radius * contact_radius * contact_radius / (3.0 * c.r_eff);
+    // 4 E* a^3 / (3 R*) without dividing: on the root, a^2 / R* = delta + sqrt(4 pi gamma / E*) s
+    // (Eq. 4).
+    repulsive = (4.0 / 3.0) * p.e_star * contact_radius * (c.overlap + p.jkr_root_coef * s);
     elastic = repulsive - p.jkr_adhesion_coef * s * s * s;
   }
 
@@ -134,10 +142,10 @@ CLOD_HD ContactOutput evaluate_contact(const PairParams& p, const ContactInput& 
           out.rolling_j = p.rolling_friction * rolling_load * c.arm_j;
           break;
         }
-        out.torque_i +=
-            constant_rolling_torque(c.omega_i, p.rolling_friction, rolling_load, c.arm_i);
-        out.torque_j +=
-            constant_rolling_torque(c.omega_j, p.rolling_friction, rolling_load, c.arm_j);
+        out.torque_i -= (p.rolling_friction * rolling_load * c.arm_i) *
+                        (c.spin_axes_given ? c.spin_axis_i : normalized_or_zero(c.omega_i));
+        out.torque_j -= (p.rolling_friction * rolling_load * c.arm_j) *
+                        (c.spin_axes_given ? c.spin_axis_j : normalized_or_zero(c.omega_j));
         break;
       case RollingModel::kConstantTorqueRelative: {
         const Vec3 torque = constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction,

@@ -70,19 +70,25 @@ CLOD_HD double jkr_sqrt_contact_radius(double p, double q) {
   return s;
 }
 
-/// The same root by Newton's method from a nearby start (the previous step's root): a few
-/// multiplications instead of the closed form's cube root and square roots. Returns -1 when it
-/// does not converge in four steps or leaves the stable branch; the caller then uses the closed
-/// form.
+/// The same root by Halley's method from a nearby start (the previous step's root): a few
+/// multiplications and one division instead of the closed form's cube root and square roots.
+/// Returns -1 when it does not converge in three steps or leaves the stable branch; the caller
+/// then uses the closed form. For f = s^4 - p s - q, a Halley step is
+///   h = 2 f f' / (2 f'^2 - f f''),   f' = 4 s^3 - p,  f'' = 12 s^2,
+/// and the error it leaves is of order (K h)^2 h, K = f''/(2 f') = 6 s^2 / f' (cubic
+/// convergence). It stops when K |h| <= 1e-4 and |h| <= 1e-5 s, an error below 1e-13 s: from the
+/// previous step's root that is nearly always after one step, where Newton's method (quadratic)
+/// needs two, each with its division.
 CLOD_HD double jkr_refine_sqrt_contact_radius(double s, double p, double q) {
-  for (int k = 0; k < 4; ++k) {
-    const double s3 = s * s * s;
-    const double slope = 4.0 * s3 - p;
+  for (int k = 0; k < 3; ++k) {
+    const double s2 = s * s;
+    const double slope = 4.0 * s2 * s - p;
     if (!(slope > 0.0)) return -1.0;
-    const double step = (s3 * s - p * s - q) / slope;
+    const double f = s2 * s2 - p * s - q;
+    const double step = 2.0 * f * slope / (2.0 * slope * slope - 12.0 * f * s2);
     s -= step;
-    // Quadratic convergence: after a step of 1e-9 s the error left is ~1e-18 s.
-    if (std::fabs(step) <= 1e-9 * s) return s;
+    const double size = std::fabs(step);
+    if (size <= 1e-5 * s && 6.0 * s2 * size <= 1e-4 * slope) return s;
   }
   return -1.0;
 }

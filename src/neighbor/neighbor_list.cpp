@@ -157,15 +157,16 @@ void NeighborList::restore(Saved saved) {
 }
 
 void NeighborList::build_incoming(std::size_t n) {
-  // Transposed index: for each j, the pairs (in ascending pair order) where it is the partner.
+  // Transposed index: for each j, slots for the pairs (in ascending pair order) where it is the
+  // partner.
   incoming_offsets_.assign(n + 1, 0);
   for (std::uint32_t j : partner_) ++incoming_offsets_[j + 1];
   for (std::size_t j = 0; j < n; ++j) incoming_offsets_[j + 1] += incoming_offsets_[j];
-  regrow(incoming_pair_, partner_.size());
+  regrow(incoming_slot_, partner_.size());
   std::vector<std::size_t>& fill = spare_offsets_;  // free until the next build
   fill.assign(incoming_offsets_.begin(), incoming_offsets_.end() - 1);
   for (std::size_t k = 0; k < partner_.size(); ++k) {
-    incoming_pair_[fill[partner_[k]]++] = static_cast<std::uint32_t>(k);
+    incoming_slot_[k] = static_cast<std::uint32_t>(fill[partner_[k]]++);
   }
 }
 

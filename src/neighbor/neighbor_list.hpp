@@ -47,11 +47,13 @@ class NeighborList {
   std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
   std::uint32_t partner(std::size_t pair) const { return partner_[pair]; }
-  /// Pairs in which particle j is the partner (the second particle).
-  std::span<const std::uint32_t> incoming(std::size_t j) const {
-    return {incoming_pair_.data() + incoming_offsets_[j],
-            incoming_pair_.data() + incoming_offsets_[j + 1]};
-  }
+  /// The transposed index: the pairs in which particle j is the partner (the second particle)
+  /// have the slots incoming_begin(j) .. incoming_end(j) - 1, in ascending pair order, and pair
+  /// k has slot incoming_slot(k). The pair loop files j's share of pair k under its slot, so
+  /// that the reduce reads j's shares' handles in sequence instead of looking each pair up.
+  std::size_t incoming_begin(std::size_t j) const { return incoming_offsets_[j]; }
+  std::size_t incoming_end(std::size_t j) const { return incoming_offsets_[j + 1]; }
+  std::uint32_t incoming_slot(std::size_t pair) const { return incoming_slot_[pair]; }
   std::vector<ContactHistory>& history() { return history_; }
   const std::vector<ContactHistory>& history() const { return history_; }
   const CellGrid& grid() const { return grid_; }
@@ -64,7 +66,7 @@ class NeighborList {
   std::vector<std::uint32_t> partner_;
   std::vector<ContactHistory> history_;
   std::vector<std::size_t> incoming_offsets_{0};
-  std::vector<std::uint32_t> incoming_pair_;
+  std::vector<std::uint32_t> incoming_slot_;  // per pair: its slot in the transposed index
   std::size_t builds_ = 0;
   static constexpr std::size_t kRowBlock = 2048;            // rows per search task
   std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse

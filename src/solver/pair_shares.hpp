@@ -7,7 +7,9 @@
 // and out of range, so shares are stored only for the pairs that act: packed per block of
 // kRows rows, with one 4-byte handle per listed pair. (A share per listed pair, as before, was
 // 57 bytes for every pair, most of them never read.) Blocks are fixed, so the handles, and the
-// results, are the same whatever the thread count.
+// results, are the same whatever the thread count. A handle is filed under the pair's slot in
+// the list's transposed index (NeighborList::incoming_slot), not under the pair: the reduce
+// then reads particle j's handles in sequence, and only the shares themselves are scattered.
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -28,7 +30,7 @@ class PairShares {
   static constexpr std::size_t kRows = 256;  ///< rows per block (the pair loop's task)
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-  /// Sizes for a list of `rows` rows and `pairs` pairs, every pair without a share.
+  /// Sizes for a list of `rows` rows and `pairs` pairs (slots), every pair without a share.
   void reset(std::size_t rows, std::size_t pairs) {
     if (pairs > handle_.capacity()) {  // release before growing: never hold two at once
       handle_.clear();
@@ -45,34 +47,36 @@ class PairShares {
 
   /// Empties block b before its rows are evaluated again.
   void begin_block(std::size_t block) { block_[block].shares.clear(); }
-  /// Pair `pair`, in a row of block `block`, has this share.
-  void set(std::size_t pair, std::size_t block, const Share& share) {
+  /// The pair of transposed-index slot `slot`, in a row of block `block`, has this share.
+  void set(std::size_t slot, std::size_t block, const Share& share) {
     std::vector<Share>& shares = block_[block].shares;
     // The last index is left out so that no handle can equal kNone.
-    if (shares.size() + 1 >= std::size_t{1} << local_bits_) {
-      throw std::length_error("more than " + std::to_string((std::size_t{1} << local_bits_) - 2) +
-                              " acting pairs in " + std::to_string(kRows) +
-                              " particles' rows (a share handle has 32 bits)");
-    }
-    handle_[pair] = static_cast<std::uint32_t>(block << local_bits_ | shares.size());
+    if (shares.size() + 1 >= std::size_t{1} << local_bits_) too_many_shares(local_bits_);
+    handle_[slot] = static_cast<std::uint32_t>(block << local_bits_ | shares.size());
     shares.push_back(share);
   }
-  /// Pair `pair` does not act this step.
-  void clear(std::size_t pair) { handle_[pair] = kNone; }
+  /// The pair of slot `slot` does not act this step.
+  void clear(std::size_t slot) { handle_[slot] = kNone; }
   /// Its share, or nullptr when it did not act.
-  const Share* find(std::size_t pair) const {
-    const std::uint32_t h = handle_[pair];
+  const Share* find(std::size_t slot) const {
+    const std::uint32_t h = handle_[slot];
     if (h == kNone) return nullptr;
     return &block_[h >> local_bits_].shares[h & ((std::uint32_t{1} << local_bits_) - 1)];
   }
 
  private:
+  // Out of line, so that set() stays small enough for the pair loop to inline it.
+  [[noreturn, gnu::cold, gnu::noinline]] static void too_many_shares(unsigned local_bits) {
+    throw std::length_error("more than " + std::to_string((std::size_t{1} << local_bits) - 2) +
+                            " acting pairs in " + std::to_string(kRows) +
+                            " particles' rows (a share handle has 32 bits)");
+  }
   // One block's shares, each on its own cache line: two threads filling neighbouring blocks
   // would otherwise write the same line at every push_back (false sharing).
   struct alignas(64) Block {
     std::vector<Share> shares;
   };
-  std::vector<std::uint32_t> handle_;  // per listed pair: block << local_bits_ | index
+  std::vector<std::uint32_t> handle_;  // per slot: block << local_bits_ | index
   std::vector<Block> block_;           // per block of kRows rows: its acting pairs' shares
   unsigned local_bits_ = 31;
 };

@@ -202,6 +202,9 @@ void Simulation::compute_pair_forces(double history_dt) {
   row_force_.resize(n);
   row_torque_.resize(n);
   row_rolling_.resize(n);
+  spin_axis_.resize(n);
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
+  for (std::size_t i = 0; i < n; ++i) spin_axis_[i] = normalized_or_zero(p.angular_velocity[i]);
   const std::size_t blocks = pair_shares_.blocks();
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -226,7 +229,7 @@ void Simulation::compute_pair_forces(double history_dt) {
         const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
         if (dist2 >= reach * reach) {
           if (history[k].bonded != 0.0) history[k] = ContactHistory{};
-          pair_shares_.clear(k);
+          pair_shares_.clear(neighbors_.incoming_slot(k));
           continue;
         }
         const double dist = std::sqrt(dist2);
@@ -239,6 +242,9 @@ void Simulation::compute_pair_forces(double history_dt) {
         c.arm_j = rj - 0.5 * c.overlap;
         c.omega_i = p.angular_velocity[i];
         c.omega_j = p.angular_velocity[j];
+        c.spin_axis_i = spin_axis_[i];
+        c.spin_axis_j = spin_axis_[j];
+        c.spin_axes_given = true;
         c.v_rel = p.velocity[i] - p.velocity[j] -
                   cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
         if (params.rolling == RollingModel::kEpsd) {
@@ -248,10 +254,10 @@ void Simulation::compute_pair_forces(double history_dt) {
         }
         const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
         if (!out.active) {
-          pair_shares_.clear(k);
+          pair_shares_.clear(neighbors_.incoming_slot(k));
           continue;
         }
-        pair_shares_.set(k, b, {out.force, out.torque_j, out.rolling_j});
+        pair_shares_.set(neighbors_.incoming_slot(k), b, {out.force, out.torque_j, out.rolling_j});
         row_force += out.force;
         row_torque += out.torque_i;
         row_rolling += out.rolling_i;
@@ -284,8 +290,9 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
     for (std::size_t i = b * kWallBlock; i < end; ++i) {
       Vec3 f = row_force_[i], t = row_torque_[i];
       double rolling = row_rolling_[i];
-      for (std::uint32_t k : neighbors_.incoming(i)) {
-        const PairShares::Share* share = pair_shares_.find(k);
+      for (std::size_t slot = neighbors_.incoming_begin(i); slot < neighbors_.incoming_end(i);
+           ++slot) {
+        const PairShares::Share* share = pair_shares_.find(slot);
         if (share == nullptr) continue;
         f -= share->force;
         t += share->torque_j;

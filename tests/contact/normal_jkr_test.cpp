@@ -38,6 +38,28 @@ TEST(JkrClosedForms, ContactRadiusInvertsEquationFour) {
   }
 }
 
+// The pair loop refines the previous step's root by Newton's method and stops on an estimate of
+// the error left (K h^2). Started from the root of a nearby overlap, it must land on the closed
+// form's root to far better than the force needs; it must refuse (-1) rather than return a root
+// of the unstable branch.
+TEST(JkrClosedForms, NewtonRefinementFromThePreviousRootMatchesTheClosedForm) {
+  const double p = kReff * std::sqrt(4.0 * kPi * kGamma / kEStar);
+  for (double x : {20.0, 5.0, 1.0, 0.1, 0.0, -0.5, -1.2285, -2.0, -2.5}) {
+    for (double change : {1e-6, 1e-4, 1e-2, -1e-2}) {
+      const double q = kReff * x * kUnit;
+      const double start = jkr_sqrt_contact_radius(p, kReff * (x + change) * kUnit);
+      const double exact = jkr_sqrt_contact_radius(p, q);
+      const double refined = jkr_refine_sqrt_contact_radius(start, p, q);
+      ASSERT_GT(refined, 0.0) << "delta/u = " << x << ", change " << change;
+      EXPECT_NEAR(refined / exact, 1.0, 1e-11) << "delta/u = " << x << ", change " << change;
+    }
+  }
+  // From the unstable branch (d delta / d a < 0) it refuses.
+  const double s_unstable =
+      std::sqrt(0.3 * std::cbrt(kPi * kGamma * kReff * kReff / (4.0 * kEStar)));
+  EXPECT_EQ(jkr_refine_sqrt_contact_radius(s_unstable, p, kReff * -2.0 * kUnit), -1.0);
+}
+
 TEST(JkrClosedForms, ZeroLoadMaximumTensionAndLargeOverlapLimit) {
   const double a0 = std::cbrt(9.0 * kPi * kGamma * kReff * kReff / kEStar);
   const double delta0 = jkr_overlap_of_radius(a0, kReff, kEStar, kGamma);

@@ -63,13 +63,22 @@ TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
   const auto expected = brute_force(c, d, extra);
   EXPECT_EQ(listed(list, c.x.size()), expected);
   EXPECT_GT(expected.size(), 1000u);
-  // The transposed index holds every pair once, under its partner.
-  std::size_t incoming = 0;
-  for (std::size_t j = 0; j < c.x.size(); ++j) {
-    for (std::uint32_t k : list.incoming(j)) EXPECT_EQ(list.partner(k), j);
-    incoming += list.incoming(j).size();
+  // The transposed index gives every pair its own slot, in its partner's range, in ascending
+  // pair order within that range.
+  std::vector<std::size_t> slot_pair(list.pair_count(), NeighborList::kNewSlot);
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    const std::size_t slot = list.incoming_slot(k), j = list.partner(k);
+    ASSERT_LT(slot, list.pair_count());
+    EXPECT_EQ(slot_pair[slot], NeighborList::kNewSlot) << "slot " << slot << " given twice";
+    slot_pair[slot] = k;
+    EXPECT_GE(slot, list.incoming_begin(j));
+    EXPECT_LT(slot, list.incoming_end(j));
   }
-  EXPECT_EQ(incoming, list.pair_count());
+  for (std::size_t j = 0; j < c.x.size(); ++j) {
+    for (std::size_t slot = list.incoming_begin(j); slot + 1 < list.incoming_end(j); ++slot)
+      EXPECT_LT(slot_pair[slot], slot_pair[slot + 1]);
+  }
+  EXPECT_EQ(list.incoming_end(c.x.size() - 1), list.pair_count());
 }
 
 INSTANTIATE_TEST_SUITE_P(Periodicity, NeighborListVsBruteForce,
