@@ -3,14 +3,17 @@
 # to rest for several seeds; each finished pile is measured in 4 and 36 directions and its small
 # record committed under docs/results/repose-at-optimum/, so a later session continues where this
 # one stopped (a seed whose record exists is not run again).
-#   tools/repose_at_optimum.sh [--reading steel0|plate014|steel014|lammps|rolllammps|gapoff]
+#   tools/repose_at_optimum.sh [--reading steel0|plate014|steel014|lammps|rolllammps|gapoff|
+#                               lammps-plate014|netstick]
 #                              [--radius-scale S]
 #                              [--threads N] SEED...
 # steel0 (default): no cohesion on soil-steel (the study's JKR is between soil particles);
 # plate014: gamma = 0.14 J/m^2 on the soil-plate pair; steel014: on the plate and the funnel;
 # lammps: steel0 with the LAMMPS friction load on soil-soil; rolllammps: only the rolling torque
 # on the LAMMPS load; gapoff: no friction or rolling resistance in the cohesive gap;
-# lammps-plate014: the LAMMPS load and cohesion on the plate. --radius-scale S: particles S times larger, surface energy x S^2 (the
+# lammps-plate014: the LAMMPS load and cohesion on the plate; netstick: EDEM's rolling torque
+# on the net JKR normal force |F| (rolling_load: net), integrated as dry friction that can hold
+# (rolling_stick on every soil pair), with the creep criterion of rest. --radius-scale S: particles S times larger, surface energy x S^2 (the
 # Bond-number rule of clod calibrate's scale.cohesion: bond), the same 200 g.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,6 +39,9 @@ case "$reading" in
   gapoff) extra+=(--set interactions.0.gap_friction=false) ;;
   lammps-plate014) extra+=(--set interactions.0.friction_load=lammps
                            --set interactions.1.surface_energy="$gamma") ;;
+  netstick) extra+=(--set interactions.0.rolling_load=net --set interactions.0.rolling_stick=true
+                    --set interactions.1.rolling_stick=true --set interactions.2.rolling_stick=true
+                    --set simulation.stop.creep_speed=1.0e-4) ;;
   *) echo "unknown reading $reading"; exit 2 ;;
 esac
 name=$reading
