@@ -68,7 +68,11 @@ for seed in "${seeds[@]}"; do
     > "$out.log" 2>&1 || { echo "seed $seed: run failed, see $out.log"; tail -3 "$out.log"; continue; }
   wall=$(( $(date +%s) - start ))
   "$clod" repose "$out" --json > "$out/repose4.json"
-  "$clod" repose "$out" --json --directions 36 > "$out/repose36.json"
+  # 36 directions find more odd profiles than 4; one that the protractor refuses is recorded as
+  # that direction's error, and the pile keeps its 4-direction record.
+  "$clod" repose "$out" --json --directions 36 > "$out/repose36.json" 2> "$out/repose36.err" ||
+    /usr/bin/python3 -c "import json,sys; json.dump({'error': open(sys.argv[1]).read().strip()}, open(sys.argv[2], 'w'))" \
+      "$out/repose36.err" "$out/repose36.json"
   "$clod" repose "$out" --plot "$out/repose.png" > /dev/null  # large: stays in runs/
   /usr/bin/python3 - "$out" "$record" "$seed" "$name" "$wall" "$threads" "$scale" <<'PY'
 import json, sys
@@ -76,7 +80,7 @@ out, record, seed, reading, wall, threads, scale = sys.argv[1:]
 run = json.load(open(f"{out}/run.json"))
 r4 = json.load(open(f"{out}/repose4.json"))
 r36 = json.load(open(f"{out}/repose36.json"))
-keep = lambda r: {k: r[k] for k in r if k in ("mean_angle", "angles", "spread", "min_angle", "max_angle", "azimuths", "pile_height", "pile_radius", "particles_used", "particles_ignored")}
+keep = lambda r: {k: r[k] for k in r if k in ("mean_angle", "angles", "spread", "min_angle", "max_angle", "azimuths", "pile_height", "pile_radius", "particles_used", "particles_ignored", "error")}
 json.dump({
     "seed": int(seed), "reading": reading, "radius_scale": float(scale), "threads": int(threads),
     "wall_seconds": int(wall), "overrides": run.get("overrides"),
@@ -86,7 +90,7 @@ json.dump({
     "neighbor_builds": run["final"]["neighbor_builds"], "phase_seconds": run.get("phase_seconds"),
     "clog": run.get("clog"), "directions4": keep(r4), "directions36": keep(r36),
 }, open(record, "w"), indent=1)
-print(f"seed {seed} ({reading}): {r4['mean_angle']:.2f} deg in 4 directions, "
-      f"{r36['mean_angle']:.2f} in 36, {wall} s")
+in36 = f"{r36['mean_angle']:.2f} in 36" if "mean_angle" in r36 else "36 directions refused"
+print(f"seed {seed} ({reading}): {r4['mean_angle']:.2f} deg in 4 directions, {in36}, {wall} s")
 PY
 done

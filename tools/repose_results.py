@@ -26,6 +26,8 @@ READINGS = {
     "rolllammps": "soil-steel without cohesion, LAMMPS load for the rolling torque only",
     "lammps-plate014": "LAMMPS friction load, gamma = 0.14 J/m^2 on soil-plate",
     "gapoff": "soil-steel without cohesion, no friction in the cohesive gap (gap_friction: false)",
+    "netstick": "EDEM's rolling torque on the net JKR force, integrated as dry friction that can hold "
+                "(rolling_load: net, rolling_stick: true)",
 }
 
 
@@ -33,6 +35,8 @@ def load(folder):
     records = {}
     for path in sorted(glob.glob(os.path.join(folder, "*.json"))):
         r = json.load(open(path))
+        if "reading" not in r:  # the evolution-*.json records of one pile over time
+            continue
         records.setdefault(r["reading"], []).append(r)
     return records
 
@@ -57,12 +61,14 @@ def table(reading, piles):
         lines.append("| " + " | ".join(
             [str(r["seed"])] + [fmt(a) for a in a4] +
             [fmt(r["directions4"]["mean_angle"]), fmt(statistics.stdev(a4)),
-             fmt(r["directions36"]["mean_angle"]), fmt(statistics.stdev(r["directions36"]["angles"])),
+             *(([fmt(r["directions36"]["mean_angle"]),
+                 fmt(statistics.stdev(r["directions36"]["angles"]))])
+               if "mean_angle" in r["directions36"] else ["–", "–"]),
              fmt(1e3 * r["directions4"]["pile_height"], 1), fmt(1e3 * r["directions4"]["pile_radius"], 1),
              fmt(cone_angle(r)), fmt(r["end_time"], 2), str(r.get("stop_reason")), str(r["wall_seconds"]),
              f"`{r['git_revision']}`"]) + " |")
     means4 = [r["directions4"]["mean_angle"] for r in piles]
-    means36 = [r["directions36"]["mean_angle"] for r in piles]
+    means36 = [r["directions36"]["mean_angle"] for r in piles if "mean_angle" in r["directions36"]]
     all4 = [a for r in piles for a in r["directions4"]["angles"]]
     lines.append("")
     if len(piles) > 1:
@@ -71,12 +77,14 @@ def table(reading, piles):
             f"{fmt(statistics.stdev(means4))}°** (mean ± sd of the piles' 4-direction means), "
             f"{fmt(statistics.mean(all4))} ± {fmt(statistics.stdev(all4))}° over all "
             f"{len(all4)} directions (the study's way of quoting Table 2), "
-            f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions, "
+            + (f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions "
+               f"({len(means36)} piles), " if len(means36) > 1 else "") +
             f"cone angle atan(H/R) {fmt(statistics.mean([cone_angle(r) for r in piles]))}°. "
             f"Study: {STUDY_MEASURED[0]} ± {STUDY_MEASURED[1]}° measured, target {STUDY_TARGET}°; "
             f"difference {fmt(statistics.mean(means4) - STUDY_TARGET)}°.")
     else:
-        lines.append(f"One pile: {fmt(means4[0])}° in 4 directions, {fmt(means36[0])}° in 36.")
+        in36 = f"{fmt(means36[0])}° in 36" if means36 else "36 directions refused by the protractor"
+        lines.append(f"One pile: {fmt(means4[0])}° in 4 directions, {in36}.")
     lines.append("")
     return lines
 
