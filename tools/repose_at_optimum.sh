@@ -67,7 +67,12 @@ for seed in "${seeds[@]}"; do
     --set simulation.seed="$seed" --set output.vtk=false --set output.interval=0.5 "${extra[@]}" \
     > "$out.log" 2>&1 || { echo "seed $seed: run failed, see $out.log"; tail -3 "$out.log"; continue; }
   wall=$(( $(date +%s) - start ))
-  "$clod" repose "$out" --json > "$out/repose4.json"
+  # A direction the protractor refuses (a profile that is no flank) is measured again with the
+  # four directions turned by 45 degrees; the record keeps why (directions4.note).
+  if ! "$clod" repose "$out" --json > "$out/repose4.json" 2> "$out/repose4.err"; then
+    "$clod" repose "$out" --json --first-azimuth 45 > "$out/repose4.json" ||
+      { echo "seed $seed: no pile the protractor accepts, see $out/repose4.err"; continue; }
+  fi
   # 36 directions find more odd profiles than 4; one that the protractor refuses is recorded as
   # that direction's error, and the pile keeps its 4-direction record.
   "$clod" repose "$out" --json --directions 36 > "$out/repose36.json" 2> "$out/repose36.err" ||
@@ -80,6 +85,7 @@ out, record, seed, reading, wall, threads, scale = sys.argv[1:]
 run = json.load(open(f"{out}/run.json"))
 r4 = json.load(open(f"{out}/repose4.json"))
 r36 = json.load(open(f"{out}/repose36.json"))
+import os
 keep = lambda r: {k: r[k] for k in r if k in ("mean_angle", "angles", "spread", "min_angle", "max_angle", "azimuths", "pile_height", "pile_radius", "particles_used", "particles_ignored", "error")}
 json.dump({
     "seed": int(seed), "reading": reading, "radius_scale": float(scale), "threads": int(threads),
@@ -88,7 +94,10 @@ json.dump({
     "stop_reason": run.get("stop_reason"), "end_time": run["final"]["time"],
     "steps": run["final"]["steps"], "particles": run["final"]["particle_count"],
     "neighbor_builds": run["final"]["neighbor_builds"], "phase_seconds": run.get("phase_seconds"),
-    "clog": run.get("clog"), "directions4": keep(r4), "directions36": keep(r36),
+    "clog": run.get("clog"), "directions36": keep(r36),
+    "directions4": dict(keep(r4), **({"first_azimuth": 45.0, "note": "at 0, 90, 180, 270 deg: " +
+                                      open(f"{out}/repose4.err").read().strip()}
+                                     if os.path.getsize(f"{out}/repose4.err") else {})),
 }, open(record, "w"), indent=1)
 in36 = f"{r36['mean_angle']:.2f} in 36" if "mean_angle" in r36 else "36 directions refused"
 print(f"seed {seed} ({reading}): {r4['mean_angle']:.2f} deg in 4 directions, {in36}, {wall} s")
