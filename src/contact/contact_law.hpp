@@ -142,10 +142,12 @@ CLOD_HD_INLINE ContactOutput evaluate_contact(const PairParams& p, const Contact
           out.rolling_j = p.rolling_friction * rolling_load * c.arm_j;
           break;
         }
-        out.torque_i -= (p.rolling_friction * rolling_load * c.arm_i) *
-                        (c.spin_axes_given ? c.spin_axis_i : normalized_or_zero(c.omega_i));
-        out.torque_j -= (p.rolling_friction * rolling_load * c.arm_j) *
-                        (c.spin_axes_given ? c.spin_axis_j : normalized_or_zero(c.omega_j));
+        out.torque_i += constant_rolling_torque_about(
+            c.spin_axes_given ? c.spin_axis_i : normalized_or_zero(c.omega_i), p.rolling_friction,
+            rolling_load, c.arm_i);
+        out.torque_j += constant_rolling_torque_about(
+            c.spin_axes_given ? c.spin_axis_j : normalized_or_zero(c.omega_j), p.rolling_friction,
+            rolling_load, c.arm_j);
         break;
       case RollingModel::kConstantTorqueRelative: {
         const Vec3 torque = constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction,

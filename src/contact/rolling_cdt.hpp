@@ -27,10 +27,17 @@ CLOD_HD Vec3 spin_kick_with_dry_rolling(const Vec3& omega, const Vec3& torque, d
   return spin <= drop ? Vec3{} : trial * (1.0 - drop / spin);
 }
 
+/// Rolling torque from one contact on a particle spinning about the unit axis `spin_axis`
+/// (omega/|omega|, or zero without spin).
+CLOD_HD Vec3 constant_rolling_torque_about(const Vec3& spin_axis, double rolling_friction,
+                                           double normal_load, double arm) {
+  return -(rolling_friction * normal_load * arm) * spin_axis;
+}
 /// Rolling torque on a particle of angular velocity `omega` from one contact.
 CLOD_HD Vec3 constant_rolling_torque(const Vec3& omega, double rolling_friction, double normal_load,
                                      double arm) {
-  return -(rolling_friction * normal_load * arm) * normalized_or_zero(omega);
+  return constant_rolling_torque_about(normalized_or_zero(omega), rolling_friction, normal_load,
+                                       arm);
 }
 
 }  // namespace clod

@@ -52,7 +52,17 @@ Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<Plane
     : materials_(std::move(materials)),
       domain_(domain),
       walls_(std::move(walls)),
-      settings_(settings) {}
+      settings_(settings) {
+  // The materials are fixed from here on, so this holds for a restored run too.
+  for (int a = 0; a < materials_.size(); ++a) {
+    for (int b = 0; b < materials_.size(); ++b) {
+      const PairParams& q = materials_.pair(a, b);
+      if (q.rolling == RollingModel::kConstantTorqueEdem && !q.rolling_stick &&
+          q.rolling_friction > 0.0)
+        edem_explicit_rolling_ = true;
+    }
+  }
+}
 
 std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   const std::size_t slot =
@@ -202,9 +212,13 @@ void Simulation::compute_pair_forces(double history_dt) {
   row_force_.resize(n);
   row_torque_.resize(n);
   row_rolling_.resize(n);
-  spin_axis_.resize(n);
+  // Only EDEM's explicit rolling torque acts along each particle's own spin axis.
+  const bool axes = edem_explicit_rolling_;
+  if (axes) {
+    spin_axis_.resize(n);
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-  for (std::size_t i = 0; i < n; ++i) spin_axis_[i] = normalized_or_zero(p.angular_velocity[i]);
+    for (std::size_t i = 0; i < n; ++i) spin_axis_[i] = normalized_or_zero(p.angular_velocity[i]);
+  }
   const std::size_t blocks = pair_shares_.blocks();
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -242,9 +256,11 @@ void Simulation::compute_pair_forces(double history_dt) {
         c.arm_j = rj - 0.5 * c.overlap;
         c.omega_i = p.angular_velocity[i];
         c.omega_j = p.angular_velocity[j];
-        c.spin_axis_i = spin_axis_[i];
-        c.spin_axis_j = spin_axis_[j];
-        c.spin_axes_given = true;
+        if (axes) {
+          c.spin_axis_i = spin_axis_[i];
+          c.spin_axis_j = spin_axis_[j];
+          c.spin_axes_given = true;
+        }
         c.v_rel = p.velocity[i] - p.velocity[j] -
                   cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
         if (params.rolling == RollingModel::kEpsd) {
