@@ -1,6 +1,7 @@
 #include "solver/simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -18,6 +19,8 @@ namespace {
 constexpr std::size_t kWallBlock = 1024;
 // Below this many particles a parallel region costs more than it saves.
 constexpr std::size_t kParallelMinimum = 2048;
+// Each particle marks the walls within its reach in one 64-bit word.
+constexpr std::size_t kMaxWallPlanes = 64;
 
 /// The relaxation's cap: speed at most `speed`, spin at most speed / r.
 inline void cap_speed(Vec3& v, Vec3& w, double speed, double r) {
@@ -53,6 +56,11 @@ Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<Plane
       domain_(domain),
       walls_(std::move(walls)),
       settings_(settings) {
+  if (walls_.size() > kMaxWallPlanes) {
+    throw InputError("walls: the scene has " + std::to_string(walls_.size()) +
+                     " wall planes, Clod handles at most " + std::to_string(kMaxWallPlanes) +
+                     "; describe the others as a mesh (a box is one mesh of 12 triangles)");
+  }
   // The materials are fixed from here on, so this holds for a restored run too.
   for (int a = 0; a < materials_.size(); ++a) {
     for (int b = 0; b < materials_.size(); ++b) {
@@ -68,6 +76,7 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   const std::size_t slot =
       particles_.add(spec, materials_.material(spec.material).density, particles_.next_id());
   wall_history_.resize(particles_.size() * walls_.size());
+  wall_candidates_.push_back(~std::uint64_t{0});  // every wall until the next rebuild
   if (initialized_) reference_position_.push_back(spec.position);  // joins at the next rebuild
   pending_insertions_ = true;
   if (energy_tracking_) {
@@ -180,6 +189,39 @@ void Simulation::rebuild() {
   listed_count_ = particles_.size();
   pending_insertions_ = false;
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
+  mark_live_pairs();
+  find_wall_candidates();
+}
+
+void Simulation::mark_live_pairs() {
+  const std::vector<ContactHistory>& history = neighbors_.history();
+  pair_live_.resize(history.size());
+  for (std::size_t k = 0; k < history.size(); ++k) pair_live_[k] = history[k].bonded != 0.0;
+}
+
+void Simulation::find_wall_candidates() {
+  // Until the next rebuild no particle moves more than the skin from its reference position
+  // (the rebuild criterion bounds the largest displacement by the sum of the two largest), so a
+  // wall farther than r + skin + the largest cohesive gap cannot come into range; its history
+  // is empty by then (the law empties it on leaving range) and is emptied here to make sure.
+  // Culling changes nothing in the result: a wall out of range adds nothing to any sum.
+  const std::size_t n = particles_.size();
+  const std::size_t walls = walls_.size();
+  wall_candidates_.assign(n, 0);
+  const double extra = skin_ + cohesive_gap_bound_;
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double reach = particles_.radius[i] + extra;
+    std::uint64_t candidates = 0;
+    for (std::size_t w = 0; w < walls; ++w) {
+      if (walls_[w].distance(reference_position_[i]) <= reach) {
+        candidates |= std::uint64_t{1} << w;
+      } else if (wall_history_[i * walls + w].bonded != 0.0) {
+        wall_history_[i * walls + w] = ContactHistory{};
+      }
+    }
+    wall_candidates_[i] = candidates;
+  }
 }
 
 void Simulation::rebuild_tool_candidates(double particle_moved) {
@@ -208,6 +250,7 @@ void Simulation::compute_pair_forces(double history_dt) {
   const std::size_t n = particles_.size();
   const Particles& p = particles_;
   std::vector<ContactHistory>& history = neighbors_.history();
+  std::uint8_t* live = pair_live_.data();
   const double gap_bound = cohesive_gap_bound_;
   row_force_.resize(n);
   row_torque_.resize(n);
@@ -242,8 +285,11 @@ void Simulation::compute_pair_forces(double history_dt) {
         // Most listed pairs are within the skin but out of range: reject them on squared distance.
         const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
         if (dist2 >= reach * reach) {
-          if (history[k].bonded != 0.0) history[k] = ContactHistory{};
-          pair_shares_.clear(neighbors_.incoming_slot(k));
+          if (live[k] != 0) {
+            if (history[k].bonded != 0.0) history[k] = ContactHistory{};
+            pair_shares_.clear(neighbors_.incoming_slot(k));
+            live[k] = 0;
+          }
           continue;
         }
         const double dist = std::sqrt(dist2);
@@ -269,6 +315,7 @@ void Simulation::compute_pair_forces(double history_dt) {
           c.rolling_inertia = ii * ij / (ii + ij);
         }
         const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
+        live[k] = out.active ? 1 : 0;
         if (!out.active) {
           pair_shares_.clear(neighbors_.incoming_slot(k));
           continue;
@@ -315,7 +362,9 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
         rolling += share->rolling_j;
       }
       const double r = p.radius[i];
-      for (std::size_t w = 0; w < walls; ++w) {
+      // The walls within reach, in increasing order as before culling: the same sums.
+      for (std::uint64_t m = wall_candidates_[i]; m != 0; m &= m - 1) {
+        const auto w = static_cast<std::size_t>(std::countr_zero(m));
         const PlaneWall& wall = walls_[w];
         ContactHistory& history = wall_history_[i * walls + w];
         const PairParams& params = materials_.pair(p.material[i], wall.material);
@@ -566,7 +615,9 @@ void Simulation::restore_state(SimulationState state) {
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
   pending_insertions_ = false;
   initialized_ = true;
-  start_energy_budget();  // anew: what entered before the checkpoint is not in it
+  mark_live_pairs();
+  find_wall_candidates();  // from the restored reference positions: the list's own
+  start_energy_budget();   // anew: what entered before the checkpoint is not in it
 }
 
 std::size_t Simulation::active_pair_contacts() const {

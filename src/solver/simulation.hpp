@@ -157,6 +157,11 @@ class Simulation {
   void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
   void reduce_forces(double history_dt, bool kick);
+  /// Marks, per particle, the walls it can reach before the next rebuild (from the reference
+  /// positions), and empties the history of any other: the reduce then reads only those.
+  void find_wall_candidates();
+  /// pair_live_ from the list's histories (after a rebuild or a restore).
+  void mark_live_pairs();
 
   Particles particles_;
   MaterialTable materials_;
@@ -182,7 +187,12 @@ class Simulation {
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
   std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
-  PairShares pair_shares_;                    // the j side's share of each acting pair
+  std::vector<std::uint64_t> wall_candidates_;  // per particle: bit w if wall w is within reach
+  PairShares pair_shares_;                      // the j side's share of each acting pair
+  // Per listed pair: 1 if its history or its share may be non-empty (it acted at its last
+  // evaluation, or came into the list with a history). A pair out of range with 0 has nothing
+  // to clear, so the pair loop rejects it without reading its 64-byte history.
+  std::vector<std::uint8_t> pair_live_;
   std::vector<Vec3> row_force_, row_torque_;  // per particle: the sums over its own row
   std::vector<double> row_rolling_;           // dry rolling resistance (N m), likewise
   std::vector<Vec3> spin_axis_;               // omega/|omega| per particle, for the edem torque

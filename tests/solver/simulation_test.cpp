@@ -1,11 +1,13 @@
 // Simulation bookkeeping: periodic images, lost particles, NaN detection, late insertion,
-// free fall under gravity (velocity Verlet is exact for constant acceleration).
+// free fall under gravity (velocity Verlet is exact for constant acceleration), and the walls
+// each particle checks between rebuilds.
 #include "solver/simulation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "support/two_body.hpp"
 
@@ -91,6 +93,99 @@ TEST(Simulation, ParticleAddedDuringTheRunJoinsTheContactSearch) {
   const double top = std::max(p.position[0].z, p.position[1].z);
   EXPECT_LT(top, 3.0e-3) << "rests on the first sphere, not inside it or above";
   EXPECT_GT(top, 2.99e-3);
+}
+
+/// One sphere of radius 1 mm, `gap` above a floor, moving at `vz`, with a fixed skin.
+std::unique_ptr<Simulation> sphere_over_floor(const Interaction& in, double gap, double vz,
+                                              double skin) {
+  MaterialTable table({test::glass()});
+  table.set_interaction(0, 0, in);
+  SimulationSettings settings;
+  settings.time_step = 1e-7;
+  settings.skin = skin;
+  std::vector<PlaneWall> floor{{{0, 0, 0}, {0, 0, 1}, 0, 0, {}}};
+  auto sim = std::make_unique<Simulation>(std::move(table), Domain{}, std::move(floor), settings);
+  sim->add_particle(test::sphere({0, 0, 1e-3 + gap}, 1e-3, {0, 0, vz}));
+  return sim;
+}
+
+TEST(Simulation, AWallFartherThanTheContactRangeButWithinTheSkinIsStillFound) {
+  // The list is built once with the sphere 3 mm above the floor and a 4 mm skin, so it is not
+  // rebuilt before the sphere lands: the floor must be among its walls from the start.
+  auto lasting = sphere_over_floor(frictionless(0.5), 3e-3, -2.0, 4e-3);
+  auto fresh = sphere_over_floor(frictionless(0.5), 3e-3, -2.0, 5e-5);  // rebuilt every ~250 steps
+  for (int s = 0; s < 25000; ++s) {
+    lasting->step();
+    fresh->step();
+  }
+  EXPECT_EQ(lasting->neighbors().builds(), 1u);
+  EXPECT_GT(fresh->neighbors().builds(), 50u);
+  EXPECT_NEAR(lasting->particles().velocity[0].z, 1.0, 0.02) << "bounced with e = 0.5";
+  // Which walls a particle checks changes nothing in what it feels.
+  EXPECT_EQ(lasting->particles().velocity[0].z, fresh->particles().velocity[0].z);
+  EXPECT_EQ(lasting->particles().position[0].z, fresh->particles().position[0].z);
+}
+
+TEST(Simulation, ASphereInAWallsCohesiveGapIsPulledInWhateverTheSkin) {
+  // Classic JKR attracts from beyond touching: a sphere at rest halfway into the floor's
+  // cohesive gap, with a skin far smaller than that gap, must still feel the floor.
+  Interaction in = frictionless(0.5);
+  in.surface_energy = 0.5;
+  MaterialTable table({test::glass()});
+  table.set_interaction(0, 0, in);
+  const double gap = 0.5 * table.max_cohesive_gap(1e-3);
+  ASSERT_GT(gap, 1e-9);
+  auto sim = sphere_over_floor(in, gap, 0.0, 1e-3 * gap);
+  sim->step();
+  EXPECT_LT(sim->particles().force[0].z, 0.0) << "attracted to the floor";
+  EXPECT_EQ(sim->active_wall_contacts(), 1u);
+}
+
+/// Whether every listed pair that is out of contact has an empty history.
+bool separated_pairs_have_no_history(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  const NeighborList& list = sim.neighbors();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      const std::uint32_t j = list.partner(k);
+      const double gap = norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j];
+      if (gap > 0.0 && !is_empty(list.history()[k])) return false;
+    }
+  }
+  return true;
+}
+
+TEST(Simulation, APairThatSeparatesLeavesNoHistoryBehindWhetherOrNotTheListWasRebuilt) {
+  // An oblique frictional collision stores a tangential spring. At every step after the spheres
+  // part, the still listed pair's history must be empty: with a list never rebuilt, and with
+  // one rebuilt at about every step, whose pairs enter the new list with their history carried
+  // over (a skin about the gap the spheres open in one step keeps them listed then).
+  for (const double skin : {5e-3, 5e-8}) {
+    Interaction in = frictionless(0.5);
+    in.static_friction = 0.5;
+    MaterialTable table({test::glass()});
+    table.set_interaction(0, 0, in);
+    SimulationSettings settings;
+    settings.time_step = 1e-7;
+    settings.skin = skin;
+    Simulation sim(std::move(table), Domain{}, {}, settings);
+    sim.add_particle(test::sphere({0, 0, 0}, 1e-3, {0.5, 0.2, 0}));
+    sim.add_particle(test::sphere({2.05e-3, 1e-3, 0}, 1e-3, {-0.5, -0.2, 0}));
+    bool touched = false, clean = true;
+    for (int s = 0; s < 20000; ++s) {
+      sim.step();
+      touched = touched || sim.active_pair_contacts() == 1;
+      clean = clean && separated_pairs_have_no_history(sim);
+    }
+    EXPECT_TRUE(touched) << "skin " << skin;
+    EXPECT_TRUE(clean) << "skin " << skin;
+    EXPECT_EQ(sim.active_pair_contacts(), 0u) << "skin " << skin;
+    if (skin > 1e-3) {
+      EXPECT_EQ(sim.neighbors().builds(), 1u);
+    } else {
+      EXPECT_GT(sim.neighbors().builds(), 10000u);
+    }
+  }
 }
 
 TEST(Simulation, FreeFallIsExact) {
