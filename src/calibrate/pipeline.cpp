@@ -150,8 +150,16 @@ void Stages::screening(CalibrationState& s) {
        std::to_string(c_.factors.size()) + " factors and " +
        std::to_string(s.screening_plan.dummies.size()) + " dummy columns");
   s.screening_counts = run_stage(s.screening_plan, o_.out / "screening", s.screening);
-  s.screening_result = analyze_screening_stage(s.screening_plan, s.screening);
-  s.selection = select_factors(c_, *s.screening_result);
+  try {
+    s.screening_result = analyze_screening_stage(s.screening_plan, s.screening);
+    s.selection = select_factors(c_, *s.screening_result);
+  } catch (const ResultError& e) {
+    // The file names the response surface's factors itself, so the loop does not need the
+    // screening's verdict to go on; without selection.factors there is nothing to go on with.
+    if (c_.selection.factors.empty()) throw;
+    s.selection = named_factors_without_screening(c_, e.what());
+    say0("screening: not analysed (" + std::string(e.what()) + ")");
+  }
   std::string chosen;
   for (const std::string& f : s.selection->factors) chosen += (chosen.empty() ? "" : ", ") + f;
   say0("screening: response surface over " + chosen);

@@ -350,9 +350,13 @@ std::string report_markdown(const CalibrationState& s) {
     md << figure(s, "pareto.png", "Screening: effects, largest first (significant ones marked)");
   }
   if (s.selection) {
-    md << "Significant at alpha = " << doe::format_general(c.screening.alpha) << ": "
-       << (s.selection->significant.empty() ? "none" : join(s.selection->significant))
-       << ". **Response surface over " << join(s.selection->factors) << ".**\n\n";
+    if (s.screening_result) {
+      md << "Significant at alpha = " << doe::format_general(c.screening.alpha) << ": "
+         << (s.selection->significant.empty() ? "none" : join(s.selection->significant)) << ". ";
+    } else {
+      md << "Significance: not analysed. ";
+    }
+    md << "**Response surface over " << join(s.selection->factors) << ".**\n\n";
     for (const std::string& n : s.selection->notes) md << "Note: " << n << ".\n\n";
   }
 

@@ -108,6 +108,35 @@ ScreeningResult analyze_screening_stage(const StagePlan& plan,
   return out;
 }
 
+namespace {
+
+std::vector<std::string> in_factor_order(const CalibrationConfig& c,
+                                         const std::vector<std::string>& names) {
+  std::vector<std::string> ordered;
+  for (const Factor& f : c.factors) {
+    if (std::find(names.begin(), names.end(), f.name) != names.end()) ordered.push_back(f.name);
+  }
+  return ordered;
+}
+
+std::string joined_or_none(const std::vector<std::string>& v) {
+  std::string t;
+  for (const std::string& x : v) t += (t.empty() ? "" : ", ") + x;
+  return t.empty() ? std::string("none") : t;
+}
+
+}  // namespace
+
+Selection named_factors_without_screening(const CalibrationConfig& c, const std::string& why) {
+  Selection out;
+  out.factors = in_factor_order(c, c.selection.factors);
+  out.notes.push_back("the screening could not be analysed (" + why +
+                      "); the response surface takes the factors named in the calibration file "
+                      "(selection.factors: " +
+                      joined_or_none(out.factors) + ") without its verdict");
+  return out;
+}
+
 Selection select_factors(const CalibrationConfig& c, const ScreeningResult& s) {
   Selection out;
   auto effect_of = [&](const std::string& name) {
@@ -119,20 +148,9 @@ Selection select_factors(const CalibrationConfig& c, const ScreeningResult& s) {
   for (const Factor& f : c.factors) {
     if (s.p_value(f.name) < c.screening.alpha) out.significant.push_back(f.name);
   }
-  auto in_factor_order = [&](std::vector<std::string> names) {
-    std::vector<std::string> ordered;
-    for (const Factor& f : c.factors) {
-      if (std::find(names.begin(), names.end(), f.name) != names.end()) ordered.push_back(f.name);
-    }
-    return ordered;
-  };
-  auto join = [](const std::vector<std::string>& v) {
-    std::string t;
-    for (const std::string& x : v) t += (t.empty() ? "" : ", ") + x;
-    return t.empty() ? std::string("none") : t;
-  };
+  auto join = joined_or_none;
   if (!c.selection.factors.empty()) {
-    out.factors = in_factor_order(c.selection.factors);
+    out.factors = in_factor_order(c, c.selection.factors);
     out.notes.push_back(
         "the response surface takes the factors named in the calibration file "
         "(selection.factors: " +
@@ -173,7 +191,7 @@ Selection select_factors(const CalibrationConfig& c, const ScreeningResult& s) {
                         " (the smallest p-values / largest effects of the rest) to have " +
                         std::to_string(min_n) + " (selection.min_factors)");
   }
-  out.factors = in_factor_order(chosen);
+  out.factors = in_factor_order(c, chosen);
   return out;
 }
 

@@ -42,6 +42,10 @@ struct Selection {
 
 Selection select_factors(const CalibrationConfig& config, const ScreeningResult& screening);
 
+/// The factors the file names (selection.factors) when the screening could not be analysed,
+/// `why` saying what stopped it; none is marked significant.
+Selection named_factors_without_screening(const CalibrationConfig& config, const std::string& why);
+
 struct SurfaceResult {
   std::vector<int> rows;  ///< design rows with a response
   doe::ModelOrder order = doe::ModelOrder::quadratic;

@@ -258,5 +258,26 @@ TEST(CalibrationPipeline, TooFewScreeningPointsStopWithAReport) {
       std::string::npos);
 }
 
+TEST(CalibrationPipeline, NamedFactorsGoOnWhenTheScreeningCannotBeAnalysed) {
+  // selection.factors says which factors the response surface takes, so a screening with too
+  // few points to analyse is reported, and the loop goes on to its end with those factors.
+  Fixture f(eq9, "selection: {factors: [X2, X3, X5, X7]}\n");
+  for (int n = 1; n <= 6; ++n) f.runner.fail("screening", n, 2, "run");
+  const CalibrationState s = f.run();
+  EXPECT_TRUE(s.stopped.empty()) << s.stopped;
+  EXPECT_FALSE(s.screening_result);
+  ASSERT_TRUE(s.selection);
+  EXPECT_EQ(s.selection->factors, (std::vector<std::string>{"X2", "X3", "X5", "X7"}));
+  EXPECT_TRUE(s.selection->significant.empty());
+  ASSERT_TRUE(s.confirmation && s.confirmation->ok);
+  EXPECT_NEAR(s.confirmation->angle, 39.37, 0.2);
+  const std::string report = test::read_text(f.dir / "out" / "report.md");
+  EXPECT_NE(report.find("Significance: not analysed"), std::string::npos);
+  EXPECT_NE(report.find("the screening could not be analysed (only 6 of 12 screening points "
+                        "succeeded"),
+            std::string::npos);
+  // Without named factors the same screening stops the calibration (the test above).
+}
+
 }  // namespace
 }  // namespace clod::calibrate
