@@ -84,6 +84,10 @@ void check_options(const ReposeOptions& o) {
                  v));
     }
   }
+  if (!(o.min_pile_fraction >= 0.0 && o.min_pile_fraction <= 1.0)) {
+    throw ReposeError(
+        format("minimum pile fraction %g: must be in [0, 1] (0 = no check)", o.min_pile_fraction));
+  }
   if (!std::isfinite(o.first_azimuth_deg) || (o.plate_z && !std::isfinite(*o.plate_z)) ||
       (o.axis && !(std::isfinite(o.axis->x) && std::isfinite(o.axis->y)))) {
     throw ReposeError("first azimuth, plate height and axis must be finite numbers");
@@ -343,6 +347,16 @@ ReposeResult measure_repose_angle(const std::vector<PileSphere>& spheres, const 
     throw ReposeError("no pile: the largest group of touching particles has " +
                       std::to_string(r.pile.size()) + " of " + std::to_string(spheres.size()) +
                       " particles, need at least " + std::to_string(o.min_particles));
+  }
+  const double pile_share =
+      static_cast<double>(r.pile.size()) / static_cast<double>(spheres.size());
+  if (pile_share < o.min_pile_fraction) {
+    throw ReposeError("no pile of the whole pour: the largest group of touching particles holds " +
+                      std::to_string(r.pile.size()) + " of the " + std::to_string(spheres.size()) +
+                      format(" particles (%.0f %%), less than the minimum pile fraction %g: the "
+                             "pour did not end up in one pile (soil held up on the funnel's "
+                             "walls, or scattered)",
+                             100.0 * pile_share, o.min_pile_fraction));
   }
   diameter_sum = 0.0;
   double bottom = std::numeric_limits<double>::infinity();

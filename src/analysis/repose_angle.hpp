@@ -74,6 +74,9 @@ struct ReposeOptions {
   std::optional<double> plate_z;      ///< plate height [m]; empty = lowest particle bottom
   std::optional<Vec3> axis;           ///< axis position (x, y used) [m]; empty = from the apex
   std::size_t min_particles = 50;     ///< fewer in the pile: no pile
+  /// Smaller share of all the particles given in the pile (the largest touching group): not the
+  /// pile of the whole pour, e.g. soil held up in the funnel. 0 = no check.
+  double min_pile_fraction = 0.9;
   double min_height_diameters = 3.0;  ///< lower pile (in mean diameters): a flat layer
   std::size_t min_fit_points = 4;     ///< fewer flank points in a direction: no flank
 };

@@ -36,6 +36,7 @@ struct ReposeArgs {
   double bin_width = 0.0;
   double strip_half_width = 0.0;
   double apex_fraction = 0.25;
+  double min_pile_fraction = ReposeOptions{}.min_pile_fraction;
   std::optional<double> plate_z;
   std::vector<double> axis;
   bool json = false;
@@ -77,6 +78,7 @@ ReposeOptions options_from(const ReposeArgs& a) {
   o.bin_width = a.bin_width;
   o.strip_half_width = a.strip_half_width;
   o.apex_fraction = a.apex_fraction;
+  o.min_pile_fraction = a.min_pile_fraction;
   o.plate_z = a.plate_z;
   if (!a.axis.empty()) o.axis = Vec3{a.axis.at(0), a.axis.at(1), 0.0};
   return o;
@@ -249,6 +251,10 @@ void register_repose_command(CLI::App& app) {
                   "Half-width of each direction's vertical cut [m]; default 1.5 mean diameters");
   cmd->add_option("--apex-fraction", a->apex_fraction,
                   "Axis: x-y centroid of the particles in this top fraction of the height")
+      ->capture_default_str();
+  cmd->add_option("--min-pile-fraction", a->min_pile_fraction,
+                  "Refuse a pile holding a smaller share of the file's particles (soil held up "
+                  "in the funnel); 0 accepts any")
       ->capture_default_str();
   cmd->add_option("--plate-z", a->plate_z,
                   "Plate height [m]; default the lowest particle bottom of the pile");

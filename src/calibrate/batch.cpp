@@ -66,7 +66,8 @@ std::string measure_digest(const ReposeOptions& o) {
   std::ostringstream s;
   s.precision(17);
   s << o.directions << ' ' << o.first_azimuth_deg << ' ' << o.fit_low << ' ' << o.fit_high << ' '
-    << o.bin_width << ' ' << o.strip_half_width << ' ' << o.link_gap << ' ' << o.apex_fraction;
+    << o.bin_width << ' ' << o.strip_half_width << ' ' << o.link_gap << ' ' << o.apex_fraction
+    << ' ' << o.min_pile_fraction;
   return "fnv1a64:" + fnv1a_digest(s.str());
 }
 

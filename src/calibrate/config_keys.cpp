@@ -156,6 +156,8 @@ const KeyTable<ReposeOptions>& measure_keys() {
              "half-width of a cut; 0 = 1.5 mean diameters"),
       number("apex_fraction", &S::apex_fraction, "-", kPositive,
              "the axis from the particles in this top fraction"),
+      number("min_pile_fraction", &S::min_pile_fraction, "-", kNonNegative,
+             "a smaller share of the run's particles in the pile fails the point"),
   };
   return table;
 }

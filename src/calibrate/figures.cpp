@@ -52,6 +52,8 @@ std::vector<std::string> draw_figures(const fs::path& dir, const std::string& ex
         format_value(measure.fit_low) + "," + format_value(measure.fit_high),
         "--apex-fraction",
         format_value(measure.apex_fraction),
+        "--min-pile-fraction",
+        format_value(measure.min_pile_fraction),
         "--plot",
         (figures / "confirmation_pile.png").string()};
     if (measure.bin_width > 0.0)

@@ -120,7 +120,8 @@ json calibration_json(const CalibrationState& s) {
              {{"directions", c.measure.directions},
               {"fit_range", {c.measure.fit_low, c.measure.fit_high}},
               {"first_azimuth", c.measure.first_azimuth_deg},
-              {"apex_fraction", c.measure.apex_fraction}}},
+              {"apex_fraction", c.measure.apex_fraction},
+              {"min_pile_fraction", c.measure.min_pile_fraction}}},
             {"stopped", s.stopped.empty() ? json() : json(s.stopped)},
             {"figures", s.figures},
             {"notes", s.notes}};

@@ -254,6 +254,39 @@ TEST(ReposeAngle, TooFewOrScatteredParticlesAreNoPile) {
   }
 }
 
+// Soil hung up on a funnel's walls: a ring of touching spheres 150 mm above the plate holding a
+// fifth of the particles. The cone below is measurable, but it is not the pile of the whole
+// pour, so it is refused unless the check is switched off.
+TEST(ReposeAngle, APileWithoutMostOfThePourIsRefused) {
+  const double angle = 35.0, height = kSmallBase * std::tan(angle * kDeg);
+  auto spheres = test::random_packing(test::cone(angle, height), small_spec(4));
+  const std::size_t cone = spheres.size();
+  const double ring = 0.050, step = 2.0 * kR / ring;  // touching neighbours along the ring
+  for (std::size_t k = 0; spheres.size() < cone + cone / 4; ++k) {
+    const double a = step * static_cast<double>(k % static_cast<std::size_t>(2 * M_PI / step));
+    const double z =
+        0.150 + 2.0 * kR * static_cast<double>(k / static_cast<std::size_t>(2 * M_PI / step));
+    spheres.push_back({{ring * std::cos(a), ring * std::sin(a), z}, kR});
+  }
+  try {
+    measure_repose_angle(spheres);
+    FAIL() << "a pile of 80 % of the particles was measured";
+  } catch (const ReposeError& e) {
+    EXPECT_NE(std::string(e.what()).find("no pile of the whole pour"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("(80 %)"), std::string::npos) << e.what();
+  }
+  ReposeOptions o;
+  o.min_pile_fraction = 0.75;
+  EXPECT_NEAR(measure_repose_angle(spheres, o).summary.mean, angle, 1.5);
+  o.min_pile_fraction = 0.0;
+  const std::size_t pile = measure_repose_angle(spheres, o).pile.size();
+  EXPECT_LE(pile, cone);  // the cone, less perhaps a loose sphere at its edge
+  EXPECT_GE(pile, cone - cone / 100);
+  o.min_pile_fraction = 1.5;
+  EXPECT_THROW(measure_repose_angle(spheres, o), ReposeError);
+}
+
 TEST(ReposeAngle, OptionsOutOfRangeAreRefused) {
   const double height = kSmallBase * std::tan(35 * kDeg);
   const auto spheres = test::random_packing(test::cone(35, height), small_spec(4));
