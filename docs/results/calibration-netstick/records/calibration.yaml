@@ -58,7 +58,11 @@ factors:                            # Table 3; the interactions are [soil, soil]
     low: 0.05                       # Table 3 gives 0.25 as its centre, Table 6 uses 0.20, the
     high: 0.35                      # mid level, which the non-significant case uses too
 screening: {design: plackett-burman, runs: 12, alpha: 0.05}
-selection: {min_factors: 2, max_factors: 5}
+# The study's selection (Table 5: X2, X3, X5, X7). Under this reading the screening leaves five of
+# its twelve corners without a measurable pile (docs/results/calibration-netstick.md), too few to
+# analyse, so the response surface takes the study's four factors; the screening is still run
+# and reported.
+selection: {factors: [X2, X3, X5, X7]}
 response_surface: {design: ccd, alpha: 2, centre_points: 6, reduce: true, reduce_alpha: 0.05}
 target: {angle: 39.37, tolerance: 0.01, solutions: 5}
 # 36 directions, not the study's four: at the optimum the 4-direction mean of one pile scatters by
