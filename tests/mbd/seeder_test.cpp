@@ -96,5 +96,41 @@ TEST(SeederModel, MjcfDrivesThePunchAlongTheLayoutAndHoldsTheJawShut) {
   EXPECT_LT(widest, 0.01);
 }
 
+/// Largest jaw angle (rad) over the pass, in the air (no soil), at this pre-tension.
+double widest_in_the_air(double pretension) {
+  SeederParams p;
+  p.jaw.pretension = pretension;
+  const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "seeder_air.xml";
+  std::ofstream(file) << seeder_mjcf(p, l);
+  MujocoMechanism mbd(file.string(), {0, 0, -9.81},
+                      {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
+  const int jaw = mbd.joint("jaw0_hinge");
+  double widest = 0.0;
+  for (double t = l.start_time; t < l.end_time; t += 0.002) {
+    mbd.advance(0.002);
+    widest = std::max(widest, std::fabs(mbd.joint_state(jaw).position));
+  }
+  return widest;
+}
+
+TEST(SeederModel, TheJawStaysShutInTheAirAboveAMeasuredPretension) {
+  // The lower bound of docs/holeform.md's pre-tension: below it, the jaw's own weight and the
+  // wheel's turn open it by more than the metrics' 1 deg before any soil acts. Found by
+  // bisection; a jaw that opened at the default, or one that stayed shut without a spring,
+  // would fail.
+  const double open = 1.0 * kPi / 180.0;
+  double shut_at = 0.02, opens_at = 0.0;
+  ASSERT_LT(widest_in_the_air(shut_at), open);
+  ASSERT_GT(widest_in_the_air(opens_at), open);
+  while (shut_at - opens_at > 1e-4) {
+    const double mid = 0.5 * (shut_at + opens_at);
+    (widest_in_the_air(mid) < open ? shut_at : opens_at) = mid;
+  }
+  std::printf("[ measured ] the jaw stays shut in the air from %.4f N m\n", shut_at);
+  EXPECT_NEAR(shut_at, 0.0030, 0.0003) << "the bound docs/holeform.md states";
+  EXPECT_LT(shut_at, JawParams{}.pretension);
+}
+
 }  // namespace
 }  // namespace clod
