@@ -273,7 +273,9 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
 
   // 1. Closest points on the candidate triangles within reach.
   constexpr int kMaxCandidates = 32;
-  Candidate found[kMaxCandidates];
+  // One buffer per thread, kept between calls: a local array was zeroed at every call (its
+  // Vec3s initialise themselves), 1.8 kB for every particle with candidate triangles.
+  static thread_local Candidate found[kMaxCandidates];
   int count = 0;
   for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
     const MeshBody& body = meshes[candidate_mesh_[k]];
