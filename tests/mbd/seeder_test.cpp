@@ -70,13 +70,19 @@ TEST(SeederLayout, MountedPunchTipIsWhereTheLayoutSays) {
                std::invalid_argument);
 }
 
+/// The seeder of `p` over a 50 mm bed as a MuJoCo model, its wheel driven along the layout.
+MujocoMechanism driven_seeder(const SeederParams& p, const SeederLayout& l,
+                              const std::string& file_name) {
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / file_name;
+  std::ofstream(file) << seeder_mjcf(p, l);
+  return MujocoMechanism(file.string(), {0, 0, -9.81},
+                         {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
+}
+
 TEST(SeederModel, MjcfDrivesThePunchAlongTheLayoutAndHoldsTheJawShut) {
   SeederParams p;
   const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
-  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "seeder.xml";
-  std::ofstream(file) << seeder_mjcf(p, l);
-  MujocoMechanism mbd(file.string(), {0, 0, -9.81},
-                      {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
+  MujocoMechanism mbd = driven_seeder(p, l, "seeder.xml");
   // The wheel's motion carries the punch tip (a wheel-fixed point) along punch_tip().
   const int wheel = mbd.body("wheel");
   const Pose start = mbd.body_pose(wheel);
@@ -101,10 +107,7 @@ double widest_in_the_air(double pretension) {
   SeederParams p;
   p.jaw.pretension = pretension;
   const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
-  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "seeder_air.xml";
-  std::ofstream(file) << seeder_mjcf(p, l);
-  MujocoMechanism mbd(file.string(), {0, 0, -9.81},
-                      {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
+  MujocoMechanism mbd = driven_seeder(p, l, "seeder_air.xml");
   const int jaw = mbd.joint("jaw0_hinge");
   double widest = 0.0;
   for (double t = l.start_time; t < l.end_time; t += 0.002) {
