@@ -63,17 +63,17 @@ struct PileSphere {
 inline constexpr int kMaxDirections = 3600;
 
 struct ReposeOptions {
-  int directions = 4;                 ///< 4 <= N <= kMaxDirections, evenly spaced (the study: 4)
-  double first_azimuth_deg = 0.0;     ///< azimuth of direction 1, from +x towards +y
-  double fit_low = 0.2;               ///< flank fit from this fraction of the pile height ...
-  double fit_high = 0.8;              ///< ... up to this one
-  double bin_width = 0.0;             ///< radial bin [m]; 0 = the mean particle diameter
-  double strip_half_width = 0.0;      ///< half-width of the cut [m]; 0 = 1.5 mean diameters
-  double link_gap = 0.0;              ///< pile membership gap [m]; 0 = half the mean diameter
-  double apex_fraction = 0.25;        ///< axis from the particles in this top fraction of H
-  std::optional<double> plate_z;      ///< plate height [m]; empty = lowest particle bottom
-  std::optional<Vec3> axis;           ///< axis position (x, y used) [m]; empty = from the apex
-  std::size_t min_particles = 50;     ///< fewer in the pile: no pile
+  int directions = 4;              ///< 4 <= N <= kMaxDirections, evenly spaced (the study: 4)
+  double first_azimuth_deg = 0.0;  ///< azimuth of direction 1, from +x towards +y
+  double fit_low = 0.2;            ///< flank fit from this fraction of the pile height ...
+  double fit_high = 0.8;           ///< ... up to this one
+  double bin_width = 0.0;          ///< radial bin [m]; 0 = the mean particle diameter
+  double strip_half_width = 0.0;   ///< half-width of the cut [m]; 0 = 1.5 mean diameters
+  double link_gap = 0.0;           ///< pile membership gap [m]; 0 = half the mean diameter
+  double apex_fraction = 0.25;     ///< axis from the particles in this top fraction of H
+  std::optional<double> plate_z;   ///< plate height [m]; empty = lowest particle bottom
+  std::optional<Vec3> axis;        ///< axis position (x, y used) [m]; empty = from the apex
+  std::size_t min_particles = 50;  ///< fewer in the pile: no pile
   /// Smaller share of all the particles given in the pile (the largest touching group): not the
   /// pile of the whole pour, e.g. soil held up in the funnel. 0 = no check.
   double min_pile_fraction = 0.9;
