@@ -76,7 +76,10 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   const std::size_t slot =
       particles_.add(spec, materials_.material(spec.material).density, particles_.next_id());
   wall_history_.resize(particles_.size() * walls_.size());
-  wall_candidates_.push_back(~std::uint64_t{0});  // every wall until the next rebuild
+  // Every wall until the next rebuild marks the ones within reach.
+  wall_candidates_.push_back(walls_.size() == kMaxWallPlanes
+                                 ? ~std::uint64_t{0}
+                                 : (std::uint64_t{1} << walls_.size()) - 1);
   if (initialized_) reference_position_.push_back(spec.position);  // joins at the next rebuild
   pending_insertions_ = true;
   if (energy_tracking_) {
