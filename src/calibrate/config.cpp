@@ -175,6 +175,8 @@ void parse_measure(const YamlReader& r, CalibrationConfig& c) {
   read_keys(r, measure_keys(), m);
   if (m.directions < 4) r.fail("directions", "must be at least 4");
   if (m.apex_fraction > 1.0) r.fail("apex_fraction", "is a fraction of the pile height, at most 1");
+  if (m.min_pile_fraction > 1.0)
+    r.fail("min_pile_fraction", "is a share of the run's particles, at most 1 (0 = no check)");
 }
 
 std::string read_text(const std::string& path, const std::string& what) {
