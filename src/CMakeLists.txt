@@ -61,6 +61,7 @@ add_library(clod_holeform STATIC
   holeform/pass_metrics.cpp
   holeform/comparison.cpp
   holeform/sensitivity.cpp
+  holeform/duckbill.cpp
 )
 target_link_libraries(clod_holeform PUBLIC clod_io clod_analysis nlohmann_json::nlohmann_json)
 

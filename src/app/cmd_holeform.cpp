@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "analysis/bulk_density.hpp"
@@ -26,6 +27,7 @@
 #include "geometry/stl.hpp"
 #include "holeform/bed_scene.hpp"
 #include "holeform/comparison.hpp"
+#include "holeform/duckbill.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_metrics.hpp"
 #include "holeform/pass_scene.hpp"
@@ -335,24 +337,36 @@ nlohmann::json run_replicate(const HoleformArgs& a, const HoleformExperiment& x,
     const SeederLayout& device_layout = pass.layout;
     const fs::path dir = out / device->name;
     fs::create_directories(dir);
-    const std::string mjcf = seeder_mjcf(seeder, device_layout);
+    // The files a pass reads besides its scene: an STL device's punch (in the punch frame,
+    // exact ASCII), or the duckbill's two halves, so that the folder records what ran and a
+    // changed shape counts as a changed input.
+    std::map<std::string, std::string> meshes;
+    std::optional<MassProperties> jaw_inertia;
+    if (seeder.jaw.model == JawModel::half) {
+      const DuckbillHalves halves = split_duckbill(device->mesh, seeder);
+      meshes[kPassFixedHalfStl] =
+          format_stl(halves.fixed, {StlFormat::ascii, 1.0, device->name + " fixed half"});
+      meshes[kPassJawHalfStl] =
+          format_stl(halves.jaw, {StlFormat::ascii, 1.0, device->name + " jaw"});
+      jaw_inertia = halves.inertia;
+    } else if (!device->punch) {
+      meshes[kPassPunchStl] = format_stl(device->mesh, {StlFormat::ascii, 1.0, device->name});
+    }
+    const std::string mjcf =
+        seeder_mjcf(seeder, device_layout, jaw_inertia ? &*jaw_inertia : nullptr);
     const std::string scene =
         pass_scene_yaml(x, bed, *device, seeder, device_layout, "seeder.xml", dir.string());
-    // An STL device's punch travels with the pass (in the punch frame, exact ASCII), so that
-    // the folder records what ran and a changed file counts as a changed input.
-    const std::string punch_stl =
-        device->punch ? std::string()
-                      : format_stl(device->mesh, {StlFormat::ascii, 1.0, device->name});
-    const bool same_inputs = fs::exists(dir / "pass.yaml") &&
-                             read_text(dir / "pass.yaml") == scene &&
-                             read_text(dir / "seeder.xml") == mjcf &&
-                             (device->punch || read_text(dir / kPassPunchStl) == punch_stl);
+    bool same_inputs = fs::exists(dir / "pass.yaml") && read_text(dir / "pass.yaml") == scene &&
+                       read_text(dir / "seeder.xml") == mjcf;
+    for (const auto& [file, text] : meshes) {
+      same_inputs = same_inputs && fs::exists(dir / file) && read_text(dir / file) == text;
+    }
     if (same_inputs && finished_run(dir)) {
       std::printf("clod holeform: %s: pass already done, measuring it again\n",
                   device->name.c_str());
     } else {
       write_file_atomically(dir / "seeder.xml", mjcf);
-      if (!device->punch) write_file_atomically(dir / kPassPunchStl, punch_stl);
+      for (const auto& [file, text] : meshes) write_file_atomically(dir / file, text);
       write_file_atomically(dir / "pass.yaml", scene);
       std::printf("clod holeform: %s: running the pass ...\n", device->name.c_str());
       std::fflush(stdout);

@@ -7,6 +7,8 @@ add_library(clod_geometry STATIC
   immersion.cpp
   punch_spec.cpp
   plane_cut.cpp
+  mesh_split.cpp
+  mass_properties.cpp
 )
 target_include_directories(clod_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(clod_geometry PUBLIC cxx_std_20)

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "holeform/duckbill.hpp"
 #include "holeform/experiment_keys.hpp"
 #include "io/scene_error.hpp"
 #include "io/yaml_reader.hpp"
@@ -180,6 +181,16 @@ HoleformExperiment read_experiment(const std::string& path,
       HoleformDevice device = generated_device(punch_kind_name(k), k, x.seeder);
       make_device_mesh(device);
       x.devices.push_back(std::move(device));
+    }
+  }
+  // A duckbill jaw needs each punch cut in two closed halves: found now, not after the bed.
+  if (x.seeder.jaw.model == JawModel::half) {
+    for (const HoleformDevice& device : x.devices) {
+      try {
+        split_duckbill(device.mesh, seeder_for_device(x.seeder, device));
+      } catch (const std::invalid_argument& e) {
+        top.fail("seeder", "jaw: device " + device.name + ": " + e.what());
+      }
     }
   }
   if (top.has("analysis")) {

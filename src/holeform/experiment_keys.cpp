@@ -60,6 +60,10 @@ const KeyTable<SeederParams>& seeder_keys() {
 const KeyTable<JawParams>& jaw_keys() {
   using S = JawParams;
   static const KeyTable<S> table = {
+      keys::choice("model", &S::model, {{"plate", JawModel::plate}, {"half", JawModel::half}},
+                   "jaw model", "plate or half", "a plate beside the punch, or its +x half"),
+      number("split", &S::split, "m", kAny, "half: x of the cut, punch frame"),
+      number("wall", &S::wall, "m", kNonNegative, "half: sheet thickness; 0 = solid"),
       number("length", &S::length, "m", kPositive, "hinge to heel"),
       number("thickness", &S::thickness, "m", kPositive, "plate thickness"),
       number("heel", &S::heel, "m", kPositive, "how far the heel sticks out"),

@@ -74,7 +74,9 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
     const MountPlacement pm = punch_mount(p, layout, k);
     YAML::Node punch;
     punch["name"] = "punch" + suffix;
-    if (device.punch) {
+    if (p.jaw.model == JawModel::half) {
+      punch["stl"] = kPassFixedHalfStl;  // the −x half: split_duckbill
+    } else if (device.punch) {
       // Every parameter, defaults included, so the pass scene records the reading it ran.
       punch["shape"]["kind"] = std::string("punch-") + punch_kind_name(device.punch->kind);
       for (const auto& [key, value] : punch_parameters(*device.punch)) {
@@ -97,11 +99,15 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
     const MountPlacement jm = jaw_mount(p, layout, k);
     YAML::Node jaw;
     jaw["name"] = "jaw" + suffix;
-    jaw["shape"]["kind"] = "jaw";
-    jaw["shape"]["length"] = p.jaw.length;
-    jaw["shape"]["width"] = p.punch_thickness;
-    jaw["shape"]["thickness"] = p.jaw.thickness;
-    jaw["shape"]["heel"] = p.jaw.heel;
+    if (p.jaw.model == JawModel::half) {
+      jaw["stl"] = kPassJawHalfStl;
+    } else {
+      jaw["shape"]["kind"] = "jaw";
+      jaw["shape"]["length"] = p.jaw.length;
+      jaw["shape"]["width"] = p.punch_thickness;
+      jaw["shape"]["thickness"] = p.jaw.thickness;
+      jaw["shape"]["heel"] = p.jaw.heel;
+    }
     jaw["material"] = bed.tool_material;
     jaw["rotate"]["axis"] = seq({0, 1, 0});
     jaw["rotate"]["angle_deg"] = jm.angle_deg;

@@ -26,6 +26,10 @@ BedInfo describe_bed(const std::string& bed_scene, const std::string& bed_csv);
 /// The file name, in the pass folder, of an STL device's punch as the pass scene reads it (the
 /// device's mesh in the punch frame, written by clod holeform beside pass.yaml).
 inline constexpr const char* kPassPunchStl = "punch.stl";
+/// With seeder.jaw.model: half, the punch's two halves (split_duckbill), written the same way:
+/// the fixed half in the punch frame, the jaw in its own frame (hinge at the origin).
+inline constexpr const char* kPassFixedHalfStl = "punch-fixed.stl";
+inline constexpr const char* kPassJawHalfStl = "jaw.stl";
 
 /// YAML text of the pass scene for one device, on the seeder `seeder` (the experiment's, with
 /// the device's envelope: seeder_for_device) laid out as `layout`; `mjcf_file` is written beside

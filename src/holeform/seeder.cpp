@@ -142,14 +142,22 @@ MountPlacement punch_mount(const SeederParams& p, const SeederLayout& l, int k) 
   return {(mount_angle(p) + a) * 180.0 / kPi, l.hub_at_start + rotate_y(a, {0, 0, -l.root_radius})};
 }
 
+Vec3 jaw_hinge_in_punch(const SeederParams& p) {
+  if (p.jaw.model == JawModel::half) return {p.jaw.split, 0, 0};
+  return {0.5 * p.punch_width + p.jaw.clearance, 0, 0};
+}
+
 MountPlacement jaw_mount(const SeederParams& p, const SeederLayout& l, int k) {
   const double a = l.wheel_angle_at_start + 2.0 * kPi * k / p.punches;
-  const Vec3 hinge_in_punch{0.5 * p.punch_width + p.jaw.clearance, 0, 0};
+  const Vec3 hinge_in_punch = jaw_hinge_in_punch(p);
   const Vec3 hinge_in_wheel = rotate_y(mount_angle(p), hinge_in_punch) + Vec3{0, 0, -l.root_radius};
   return {(mount_angle(p) + a) * 180.0 / kPi, l.hub_at_start + rotate_y(a, hinge_in_wheel)};
 }
 
-std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l) {
+namespace {
+
+// The plate jaw's mass properties from its two boxes (plate and heel), in the jaw frame.
+MassProperties plate_jaw_inertia(const SeederParams& p) {
   const JawParams& j = p.jaw;
   // The jaw's mass properties from its two boxes (plate and heel), in the jaw frame.
   const double w = p.punch_thickness, t = j.thickness, e = j.heel, len = j.length;
@@ -170,6 +178,22 @@ std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l) {
     izz += b.m * (s.x * s.x + s.y * s.y) / 12.0 + b.m * (d.x * d.x + d.y * d.y);
     ixz -= b.m * d.x * d.z;
   }
+  MassProperties m;
+  m.mass = mass;
+  m.centre = com;
+  m.ixx = ixx;
+  m.iyy = iyy;
+  m.izz = izz;
+  m.ixz = ixz;
+  return m;
+}
+
+}  // namespace
+
+std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l,
+                        const MassProperties* jaw_inertia) {
+  const JawParams& j = p.jaw;
+  const MassProperties jaw = jaw_inertia ? *jaw_inertia : plate_jaw_inertia(p);
   const double wheel_inertia = 0.5 * p.wheel_mass * l.root_radius * l.root_radius;
   std::string x;
   x += "<mujoco model=\"clod hole seeder\">\n";
@@ -192,8 +216,7 @@ std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l) {
   for (int k = 0; k < p.punches; ++k) {
     const double a = 2.0 * kPi * k / p.punches;
     const Vec3 hinge =
-        rotate_y(a, rotate_y(mount_angle(p), {0.5 * p.punch_width + j.clearance, 0, 0}) +
-                        Vec3{0, 0, -l.root_radius});
+        rotate_y(a, rotate_y(mount_angle(p), jaw_hinge_in_punch(p)) + Vec3{0, 0, -l.root_radius});
     const std::string n = "jaw" + std::to_string(k);
     x += "        <body name=\"" + n + "\" pos=\"" + vec(hinge) + "\" quat=\"" +
          quat_y(a + mount_angle(p)) + "\">\n";
@@ -201,8 +224,9 @@ std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l) {
          num(j.stiffness) + "\" springref=\"" + num(-j.pretension / j.stiffness) + "\" damping=\"" +
          num(j.damping) + "\" limited=\"true\" range=\"0 " + num(j.opening_limit) +
          "\" solreflimit=\"" + num(std::max(5e-4, 4.0 * p.mbd_time_step)) + " 1\"/>\n";
-    x += "          <inertial pos=\"" + vec(com) + "\" mass=\"" + num(mass) + "\" fullinertia=\"" +
-         num(ixx) + " " + num(iyy) + " " + num(izz) + " 0 " + num(ixz) + " 0\"/>\n";
+    x += "          <inertial pos=\"" + vec(jaw.centre) + "\" mass=\"" + num(jaw.mass) +
+         "\" fullinertia=\"" + num(jaw.ixx) + " " + num(jaw.iyy) + " " + num(jaw.izz) + " " +
+         num(jaw.ixy) + " " + num(jaw.ixz) + " " + num(jaw.iyz) + "\"/>\n";
     x += "        </body>\n";
   }
   x += "      </body>\n    </body>\n  </worldbody>\n</mujoco>\n";

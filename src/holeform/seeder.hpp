@@ -12,13 +12,23 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mass_properties.hpp"
 #include "math/quat.hpp"
 #include "math/vec3.hpp"
 
 namespace clod {
 
+/// How the moving jaw is modelled (docs/holeform.md, "The jaw"):
+/// - plate: a plate with a heel hanging beside the punch's +x face, a part of our own design;
+/// - half: the study's "dynamic hole-forming device", the +x half of the punch itself (a
+///   duckbill half), cut off at the plane x = split and hinged to the fixed half at the root.
+enum class JawModel { plate, half };
+
 struct JawParams {
-  double length = 0.045;      ///< hinge to heel, along the punch (m)
+  JawModel model = JawModel::plate;
+  double split = 0.0;         ///< half: x of the cut through the punch, punch frame (m)
+  double wall = 0.0015;       ///< half: sheet thickness for its mass and inertia (m); 0 = solid
+  double length = 0.045;      ///< plate: hinge to heel, along the punch (m)
   double thickness = 0.002;   ///< m
   double heel = 0.012;        ///< how far the heel sticks out from the plate (m)
   double clearance = 0.0005;  ///< gap between the punch's +x face and the jaw (m)
@@ -99,8 +109,15 @@ struct MountPlacement {
 MountPlacement punch_mount(const SeederParams& p, const SeederLayout& l, int k);
 MountPlacement jaw_mount(const SeederParams& p, const SeederLayout& l, int k);
 
+/// The hinge of the jaw in the punch frame: beside the +x face for the plate, on the cut at the
+/// root for the half.
+Vec3 jaw_hinge_in_punch(const SeederParams& p);
+
 /// The MJCF model: bodies carriage, wheel, jaw0..jawN-1; joints travel, spin (driven),
-/// jaw0_hinge.. (opening positive). Meshes bind: punchK -> wheel, jawK -> jawK.
-std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l);
+/// jaw0_hinge.. (opening positive). Meshes bind: punchK -> wheel, jawK -> jawK. The jaw's mass
+/// properties are `jaw_inertia` (in the jaw frame: hinge at the origin, punch axes) when given,
+/// else the plate's from its two boxes.
+std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l,
+                        const MassProperties* jaw_inertia = nullptr);
 
 }  // namespace clod

@@ -16,6 +16,8 @@ add_executable(geometry_tests
   immersion_test.cpp
   punch_spec_test.cpp
   plane_cut_test.cpp
+  mesh_split_test.cpp
+  mass_properties_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE clod_geometry GTest::gtest_main)
 if(TARGET CLI11::CLI11)

@@ -15,6 +15,7 @@
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "holeform/bed_scene.hpp"
+#include "holeform/duckbill.hpp"
 #include "holeform/experiment.hpp"
 #include "holeform/pass_scene.hpp"
 #include "io/mesh_builder.hpp"
@@ -233,6 +234,34 @@ TEST(HoleformDevices, PassScenesRecordTheReadingOrTheStl) {
   // clod holeform writes the device's mesh beside pass.yaml; the pass scene reads it back.
   write_stl(x.devices[2].mesh, (f.path() / kPassPunchStl).string(), {StlFormat::ascii, 1.0, "p"});
   EXPECT_EQ(signed_volume(punch_of_pass(stl, f.path())), signed_volume(x.devices[2].mesh));
+}
+
+TEST(HoleformDevices, ADuckbillPassReadsBothHalvesAndTheJawIsHingedOnTheCut) {
+  Folder f;
+  const HoleformExperiment x = load_holeform_experiment(
+      f.experiment("devices: [square]\nseeder: {jaw: {model: half, pretension: 0.003}}\n"));
+  ASSERT_EQ(x.seeder.jaw.model, JawModel::half);
+  const std::string scene = pass_scene(x, x.devices[0]);
+  const YAML::Node meshes = YAML::Load(scene)["meshes"];
+  EXPECT_EQ(meshes[0]["stl"].as<std::string>(), kPassFixedHalfStl) << scene;
+  EXPECT_EQ(meshes[1]["stl"].as<std::string>(), kPassJawHalfStl) << scene;
+  // The two halves, written as clod holeform writes them and read back as the pass reads them,
+  // make up the punch: the fixed one in the punch frame, the jaw from its hinge (the root
+  // centre, on the axis) with the same placement as the punch.
+  const SeederParams s = seeder_for_device(x.seeder, x.devices[0]);
+  const DuckbillHalves d = split_duckbill(x.devices[0].mesh, s);
+  write_stl(d.fixed, (f.path() / kPassFixedHalfStl).string(), {StlFormat::ascii, 1.0, "f"});
+  const TriangleMesh fixed = punch_of_pass(scene, f.path());
+  EXPECT_NEAR(signed_volume(fixed), signed_volume(d.fixed), 1e-12);
+  EXPECT_NEAR(bounding_box(fixed).max.x, 0.0, 1e-12);
+  EXPECT_EQ(meshes[0]["rotate"]["angle_deg"].as<double>(),
+            meshes[1]["rotate"]["angle_deg"].as<double>());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(meshes[0]["translate"][k].as<double>(), meshes[1]["translate"][k].as<double>());
+  }
+  // A cut outside the punch is refused when the experiment is read, naming the key.
+  const std::string e = error_of(f.experiment("seeder: {jaw: {model: half, split: 0.05}}\n"));
+  EXPECT_NE(e.find("seeder.jaw.split"), std::string::npos) << e;
 }
 
 TEST(HoleformDevices, BinResizesTheBedScene) {

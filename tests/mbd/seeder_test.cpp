@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "geometry/punch_spec.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/triangle_mesh.hpp"
+#include "holeform/duckbill.hpp"
 #include "holeform/seeder.hpp"
 #include "mbd/coupling.hpp"
 #include "support/two_body.hpp"
@@ -72,9 +74,10 @@ TEST(SeederLayout, MountedPunchTipIsWhereTheLayoutSays) {
 
 /// The seeder of `p` over a 50 mm bed as a MuJoCo model, its wheel driven along the layout.
 MujocoMechanism driven_seeder(const SeederParams& p, const SeederLayout& l,
-                              const std::string& file_name) {
+                              const std::string& file_name,
+                              const MassProperties* jaw_inertia = nullptr) {
   const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / file_name;
-  std::ofstream(file) << seeder_mjcf(p, l);
+  std::ofstream(file) << seeder_mjcf(p, l, jaw_inertia);
   return MujocoMechanism(file.string(), {0, 0, -9.81},
                          {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
 }
@@ -102,12 +105,14 @@ TEST(SeederModel, MjcfDrivesThePunchAlongTheLayoutAndHoldsTheJawShut) {
   EXPECT_LT(widest, 0.01);
 }
 
-/// Largest jaw angle (rad) over the pass, in the air (no soil), at this pre-tension.
-double widest_in_the_air(double pretension) {
+/// Largest jaw angle (rad) over the pass, in the air (no soil), at this pre-tension: the plate
+/// jaw, or with `halves` the duckbill half of that punch.
+double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullptr) {
   SeederParams p;
   p.jaw.pretension = pretension;
+  if (halves) p.jaw.model = JawModel::half;
   const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
-  MujocoMechanism mbd = driven_seeder(p, l, "seeder_air.xml");
+  MujocoMechanism mbd = driven_seeder(p, l, "seeder_air.xml", halves ? &halves->inertia : nullptr);
   const int jaw = mbd.joint("jaw0_hinge");
   double widest = 0.0;
   for (double t = l.start_time; t < l.end_time; t += 0.002) {
@@ -117,22 +122,78 @@ double widest_in_the_air(double pretension) {
   return widest;
 }
 
+/// The pre-tension (N m, to 1e-4) from which the jaw stays within the metrics' 1 deg over the
+/// pass in the air, by bisection.
+double air_bound(const DuckbillHalves* halves = nullptr) {
+  const double open = 1.0 * kPi / 180.0;
+  double shut_at = 0.03, opens_at = 0.0;
+  EXPECT_LT(widest_in_the_air(shut_at, halves), open);
+  if (widest_in_the_air(opens_at, halves) < open) return 0.0;  // shut without a spring
+  while (shut_at - opens_at > 1e-4) {
+    const double mid = 0.5 * (shut_at + opens_at);
+    (widest_in_the_air(mid, halves) < open ? shut_at : opens_at) = mid;
+  }
+  return shut_at;
+}
+
 TEST(SeederModel, TheJawStaysShutInTheAirAboveAMeasuredPretension) {
   // The lower bound of docs/holeform.md's pre-tension: below it, the jaw's own weight and the
   // wheel's turn open it by more than the metrics' 1 deg before any soil acts. Found by
   // bisection; a jaw that opened at the default, or one that stayed shut without a spring,
   // would fail.
-  const double open = 1.0 * kPi / 180.0;
-  double shut_at = 0.02, opens_at = 0.0;
-  ASSERT_LT(widest_in_the_air(shut_at), open);
-  ASSERT_GT(widest_in_the_air(opens_at), open);
-  while (shut_at - opens_at > 1e-4) {
-    const double mid = 0.5 * (shut_at + opens_at);
-    (widest_in_the_air(mid) < open ? shut_at : opens_at) = mid;
-  }
+  const double shut_at = air_bound();
   std::printf("[ measured ] the jaw stays shut in the air from %.4f N m\n", shut_at);
   EXPECT_NEAR(shut_at, 0.0030, 0.0003) << "the bound docs/holeform.md states";
   EXPECT_LT(shut_at, JawParams{}.pretension);
+}
+
+TEST(SeederModel, TheDuckbillHalfIsHingedAtTheRootOnTheCutAndWeighsItsSheet) {
+  SeederParams p;
+  p.jaw.model = JawModel::half;
+  const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
+  const MountPlacement m = punch_mount(p, l, 0);
+  EXPECT_LT(norm(jaw_mount(p, l, 0).translation - m.translation), 1e-12)
+      << "the hinge is the root centre when the cut is on the axis";
+  // The square's +x half as a 1.5 mm steel sheet: all its faces but the cut, which is the
+  // 30 mm wide prism section down to the 6 mm pyramid tip and that tip's triangle.
+  PunchSpec spec;
+  spec.kind = PunchKind::square;
+  spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
+  const TriangleMesh punch = make_punch(spec);
+  const DuckbillHalves d = split_duckbill(punch, p);
+  const double tip = SquarePunchParams{}.tip_length;
+  const double cut_area =
+      p.punch_thickness * (p.punch_length - tip) + 0.5 * p.punch_thickness * tip;
+  const double outer_area = surface_area(d.jaw) - cut_area;
+  EXPECT_NEAR(d.inertia.mass, 7800 * 0.0015 * outer_area, 1e-3 * d.inertia.mass);
+  // Its centre lies beyond the hinge towards +x and below it, so the soil's upward push on its
+  // bottom opens it (a positive torque about the opening axis −y).
+  EXPECT_GT(d.inertia.centre.x, 0.0);
+  EXPECT_LT(d.inertia.centre.z, -0.3 * p.punch_length);
+  EXPECT_NEAR(signed_volume(d.fixed) + signed_volume(d.jaw), signed_volume(punch),
+              1e-9 * signed_volume(punch));
+}
+
+TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension) {
+  // The duckbill half's centre lies below the hinge, so as the wheel turns the punch its weight
+  // swings the jaw open on one side of the stroke: the air bound of docs/holeform.md's
+  // threshold curves, per device. The bionic's half, whose centre lies farther towards +x (its
+  // claw tip is on that side), stays shut without a spring. A half of another weight, or one
+  // hinged elsewhere, would not give these.
+  SeederParams p;
+  p.jaw.model = JawModel::half;
+  const std::pair<PunchKind, double> expected[] = {
+      {PunchKind::square, 0.0026}, {PunchKind::cone, 0.0018}, {PunchKind::bionic, 0.0}};
+  for (const auto& [kind, bound] : expected) {
+    PunchSpec spec;
+    spec.kind = kind;
+    spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
+    const DuckbillHalves d = split_duckbill(make_punch(spec), p);
+    const double shut_at = air_bound(&d);
+    std::printf("[ measured ] %s half (%.1f g): shut in the air from %.4f N m\n",
+                punch_kind_name(kind), 1e3 * d.inertia.mass, shut_at);
+    EXPECT_NEAR(shut_at, bound, 0.0003) << punch_kind_name(kind);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,30 @@
+#include "holeform/duckbill.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "geometry/mesh_split.hpp"
+
+namespace clod {
+
+DuckbillHalves split_duckbill(const TriangleMesh& punch, const SeederParams& seeder) {
+  const JawParams& j = seeder.jaw;
+  MeshSplit halves;
+  try {
+    halves = split_mesh(punch, {j.split, 0, 0}, {1, 0, 0});
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("seeder.jaw.split = " + std::to_string(j.split) +
+                                " m: the cut cannot make the punch's two halves (" + e.what() +
+                                "); choose a split inside the punch's width");
+  }
+  DuckbillHalves d;
+  d.fixed = std::move(halves.below.mesh);
+  d.jaw = std::move(halves.above.mesh);
+  translate(d.jaw, -1.0 * jaw_hinge_in_punch(seeder));
+  d.inertia = j.wall > 0.0
+                  ? shell_mass_properties(d.jaw, j.density * j.wall, 0, halves.above.cap_begin)
+                  : solid_mass_properties(d.jaw, j.density);
+  return d;
+}
+
+}  // namespace clod

@@ -1,0 +1,26 @@
+#pragma once
+// The duckbill jaw (seeder.jaw.model: half): the device's punch cut in two at x = split, the
+// −x half fixed on the wheel, the +x half hinged to it at the root. This is how the study's
+// Figure 9 describes its seeder: "the dynamic hole-forming device rotated about the axis of the
+// fixed hole-forming device with a spring connection between them". The soil that presses up
+// on the moving half's lower faces, beyond the hinge, turns it open; what presses on its +x
+// side holds it shut. docs/holeform.md, "The jaw".
+#include "geometry/mass_properties.hpp"
+#include "geometry/triangle_mesh.hpp"
+#include "holeform/seeder.hpp"
+
+namespace clod {
+
+struct DuckbillHalves {
+  TriangleMesh fixed;      ///< punch frame: root centre at the origin, tip towards −z
+  TriangleMesh jaw;        ///< jaw frame: the punch frame moved so the hinge is at the origin
+  MassProperties inertia;  ///< of the jaw, in the jaw frame
+};
+
+/// Cuts `punch` (punch frame) by the plane x = jaw.split. The jaw's mass: a sheet of
+/// jaw.wall × jaw.density over its outer faces (the cut is open in a sheet-metal half), or the
+/// solid half when jaw.wall is 0. Throws std::invalid_argument naming seeder.jaw.split when
+/// the plane does not cut the punch in two closed halves.
+DuckbillHalves split_duckbill(const TriangleMesh& punch, const SeederParams& seeder);
+
+}  // namespace clod
