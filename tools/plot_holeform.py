@@ -478,6 +478,8 @@ def pass_setup(folder, metrics, device, before):
     s["stiffness"] = float(hinge.get("stiffness"))
     s["pretension"] = -s["stiffness"] * float(hinge.get("springref"))  # rest angle below the stop at 0
     s["opening_limit_deg"] = math.degrees(float(hinge.get("range").split()[1]))
+    # seeder.jaw.model: half writes the punch's two halves beside the pass scene.
+    s["jaw_model"] = "half" if os.path.exists(os.path.join(folder, device, "jaw.stl")) else "plate"
     run = os.path.join(folder, device, "run.json")
     if os.path.exists(run):
         with open(run) as f:
@@ -741,8 +743,13 @@ def caveats(folder, metrics, devices, setups):
                 "are single comparisons (`--replicates N` measures it).")
     lines.append(text)
     # The seeder: none of these numbers is the study's.
+    models = {setups[d].get("jaw_model", "plate") for d in devices}
+    jaw_words = {"half": "the punch's own +x half, hinged to the fixed half at the root (the study's duckbill)",
+                 "plate": "a plate with a heel hinged beside the punch (our design, not the study's)"}
     lines.append(
-        "- **Seeder and jaw are assumptions.** The study gives none of these numbers; the passes used a wheel of "
+        "- **Seeder and jaw are assumptions.** The jaw was "
+        + " or ".join(jaw_words[m] for m in sorted(models)) + ". "
+        "The study gives none of these numbers; the passes used a wheel of "
         f"{each('tip_radius', 1e3, '.0f')} mm tip radius, an insertion depth of {each('depth', 1e3, '.1f')} mm, "
         f"a forward speed of {each('speed', 1.0, '.2f')} m/s and a jaw spring of {each('stiffness', 1.0, '.3g')} "
         f"N m/rad pre-tensioned to {each('pretension', 1.0, '.3g')} N m (opening limit "

@@ -17,13 +17,15 @@ DuckbillHalves split_duckbill(const TriangleMesh& punch, const SeederParams& see
                                 " m: the cut cannot make the punch's two halves (" + e.what() +
                                 "); choose a split inside the punch's width");
   }
+  const bool leading = j.side == JawSide::leading;
+  MeshPart& fixed = leading ? halves.above : halves.below;
+  MeshPart& moving = leading ? halves.below : halves.above;
   DuckbillHalves d;
-  d.fixed = std::move(halves.below.mesh);
-  d.jaw = std::move(halves.above.mesh);
+  d.fixed = std::move(fixed.mesh);
+  d.jaw = std::move(moving.mesh);
   translate(d.jaw, -1.0 * jaw_hinge_in_punch(seeder));
-  d.inertia = j.wall > 0.0
-                  ? shell_mass_properties(d.jaw, j.density * j.wall, 0, halves.above.cap_begin)
-                  : solid_mass_properties(d.jaw, j.density);
+  d.inertia = j.wall > 0.0 ? shell_mass_properties(d.jaw, j.density * j.wall, 0, moving.cap_begin)
+                           : solid_mass_properties(d.jaw, j.density);
   return d;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The duckbill jaw (seeder.jaw.model: half): the device's punch cut in two at x = split, the
-// −x half fixed on the wheel, the +x half hinged to it at the root. This is how the study's
+// The duckbill jaw (seeder.jaw.model: half): the device's punch cut in two at x = split, one
+// half fixed on the wheel, the other (the +x half unless seeder.jaw.side is leading) hinged to
+// it at the root. This is how the study's
 // Figure 9 describes its seeder: "the dynamic hole-forming device rotated about the axis of the
 // fixed hole-forming device with a spring connection between them". The soil that presses up
 // on the moving half's lower faces, beyond the hinge, turns it open; what presses on its +x
@@ -17,7 +18,8 @@ struct DuckbillHalves {
   MassProperties inertia;  ///< of the jaw, in the jaw frame
 };
 
-/// Cuts `punch` (punch frame) by the plane x = jaw.split. The jaw's mass: a sheet of
+/// Cuts `punch` (punch frame) by the plane x = jaw.split; the jaw is the +x half (side
+/// trailing) or the −x half (leading), the fixed half the other. The jaw's mass: a sheet of
 /// jaw.wall × jaw.density over its outer faces (the cut is open in a sheet-metal half), or the
 /// solid half when jaw.wall is 0. Throws std::invalid_argument naming seeder.jaw.split when
 /// the plane does not cut the punch in two closed halves.

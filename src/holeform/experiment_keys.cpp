@@ -62,6 +62,9 @@ const KeyTable<JawParams>& jaw_keys() {
   static const KeyTable<S> table = {
       keys::choice("model", &S::model, {{"plate", JawModel::plate}, {"half", JawModel::half}},
                    "jaw model", "plate or half", "a plate beside the punch, or its +x half"),
+      keys::choice("side", &S::side,
+                   {{"trailing", JawSide::trailing}, {"leading", JawSide::leading}}, "jaw side",
+                   "trailing or leading", "half: the +x (trailing) or -x (leading) half moves"),
       number("split", &S::split, "m", kAny, "half: x of the cut, punch frame"),
       number("wall", &S::wall, "m", kNonNegative, "half: sheet thickness; 0 = solid"),
       number("length", &S::length, "m", kPositive, "hinge to heel"),

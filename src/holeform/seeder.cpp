@@ -220,10 +220,14 @@ std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l,
     const std::string n = "jaw" + std::to_string(k);
     x += "        <body name=\"" + n + "\" pos=\"" + vec(hinge) + "\" quat=\"" +
          quat_y(a + mount_angle(p)) + "\">\n";
-    x += "          <joint name=\"" + n + "_hinge\" type=\"hinge\" axis=\"0 -1 0\" stiffness=\"" +
-         num(j.stiffness) + "\" springref=\"" + num(-j.pretension / j.stiffness) + "\" damping=\"" +
-         num(j.damping) + "\" limited=\"true\" range=\"0 " + num(j.opening_limit) +
-         "\" solreflimit=\"" + num(std::max(5e-4, 4.0 * p.mbd_time_step)) + " 1\"/>\n";
+    // Opening turns the jaw's tip away from the punch: towards +x for the plate and the trailing
+    // half (about −y), towards −x for the leading half (about +y).
+    const bool leading = j.model == JawModel::half && j.side == JawSide::leading;
+    x += "          <joint name=\"" + n + "_hinge\" type=\"hinge\" axis=\"" +
+         (leading ? "0 1 0" : "0 -1 0") + "\" stiffness=\"" + num(j.stiffness) + "\" springref=\"" +
+         num(-j.pretension / j.stiffness) + "\" damping=\"" + num(j.damping) +
+         "\" limited=\"true\" range=\"0 " + num(j.opening_limit) + "\" solreflimit=\"" +
+         num(std::max(5e-4, 4.0 * p.mbd_time_step)) + " 1\"/>\n";
     x += "          <inertial pos=\"" + vec(jaw.centre) + "\" mass=\"" + num(jaw.mass) +
          "\" fullinertia=\"" + num(jaw.ixx) + " " + num(jaw.iyy) + " " + num(jaw.izz) + " " +
          num(jaw.ixy) + " " + num(jaw.ixz) + " " + num(jaw.iyz) + "\"/>\n";

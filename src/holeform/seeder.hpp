@@ -21,12 +21,17 @@ namespace clod {
 /// How the moving jaw is modelled (docs/holeform.md, "The jaw"):
 /// - plate: a plate with a heel hanging beside the punch's +x face, a part of our own design;
 /// - half: the study's "dynamic hole-forming device", the +x half of the punch itself (a
-///   duckbill half), cut off at the plane x = split and hinged to the fixed half at the root.
+///   duckbill half), cut off at the plane x = split and hinged to the fixed half at the root
+///   (or its −x half: side).
 enum class JawModel { plate, half };
+/// Which half of the punch is the jaw (model half): the trailing +x half, or the leading −x half
+/// that carries the soil-contact face (the bionic's claw contour). It opens away from the other.
+enum class JawSide { trailing, leading };
 
 struct JawParams {
   JawModel model = JawModel::plate;
-  double split = 0.0;         ///< half: x of the cut through the punch, punch frame (m)
+  JawSide side = JawSide::trailing;  ///< half: which half moves
+  double split = 0.0;                ///< half: x of the cut through the punch, punch frame (m)
   double wall = 0.0015;       ///< half: sheet thickness for its mass and inertia (m); 0 = solid
   double length = 0.045;      ///< plate: hinge to heel, along the punch (m)
   double thickness = 0.002;   ///< m

@@ -107,10 +107,12 @@ TEST(SeederModel, MjcfDrivesThePunchAlongTheLayoutAndHoldsTheJawShut) {
 
 /// Largest jaw angle (rad) over the pass, in the air (no soil), at this pre-tension: the plate
 /// jaw, or with `halves` the duckbill half of that punch.
-double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullptr) {
+double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullptr,
+                         JawSide side = JawSide::trailing) {
   SeederParams p;
   p.jaw.pretension = pretension;
   if (halves) p.jaw.model = JawModel::half;
+  p.jaw.side = side;
   const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
   MujocoMechanism mbd = driven_seeder(p, l, "seeder_air.xml", halves ? &halves->inertia : nullptr);
   const int jaw = mbd.joint("jaw0_hinge");
@@ -124,14 +126,14 @@ double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullp
 
 /// The pre-tension (N m, to 1e-4) from which the jaw stays within the metrics' 1 deg over the
 /// pass in the air, by bisection.
-double air_bound(const DuckbillHalves* halves = nullptr) {
+double air_bound(const DuckbillHalves* halves = nullptr, JawSide side = JawSide::trailing) {
   const double open = 1.0 * kPi / 180.0;
   double shut_at = 0.03, opens_at = 0.0;
-  EXPECT_LT(widest_in_the_air(shut_at, halves), open);
-  if (widest_in_the_air(opens_at, halves) < open) return 0.0;  // shut without a spring
+  EXPECT_LT(widest_in_the_air(shut_at, halves, side), open);
+  if (widest_in_the_air(opens_at, halves, side) < open) return 0.0;  // shut without a spring
   while (shut_at - opens_at > 1e-4) {
     const double mid = 0.5 * (shut_at + opens_at);
-    (widest_in_the_air(mid, halves) < open ? shut_at : opens_at) = mid;
+    (widest_in_the_air(mid, halves, side) < open ? shut_at : opens_at) = mid;
   }
   return shut_at;
 }
@@ -177,22 +179,32 @@ TEST(SeederModel, TheDuckbillHalfIsHingedAtTheRootOnTheCutAndWeighsItsSheet) {
 TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension) {
   // The duckbill half's centre lies below the hinge, so as the wheel turns the punch its weight
   // swings the jaw open on one side of the stroke: the air bound of docs/holeform.md's
-  // threshold curves, per device. The bionic's half, whose centre lies farther towards +x (its
-  // claw tip is on that side), stays shut without a spring. A half of another weight, or one
-  // hinged elsewhere, would not give these.
-  SeederParams p;
-  p.jaw.model = JawModel::half;
-  const std::pair<PunchKind, double> expected[] = {
-      {PunchKind::square, 0.0026}, {PunchKind::cone, 0.0018}, {PunchKind::bionic, 0.0}};
-  for (const auto& [kind, bound] : expected) {
+  // threshold curves, per device and side. The bionic's trailing half, which ends halfway down
+  // (the claw contour meets the cut at 37 mm) and so hangs close under its hinge, stays shut
+  // without a spring. A half of another
+  // weight, or one hinged elsewhere or opening the other way, would not give these.
+  struct Case {
+    PunchKind kind;
+    JawSide side;
+    double bound;
+  };
+  const Case cases[] = {
+      {PunchKind::square, JawSide::trailing, 0.0026}, {PunchKind::cone, JawSide::trailing, 0.0018},
+      {PunchKind::bionic, JawSide::trailing, 0.0},    {PunchKind::square, JawSide::leading, 0.0},
+      {PunchKind::cone, JawSide::leading, 0.0},       {PunchKind::bionic, JawSide::leading, 0.0}};
+  for (const Case& c : cases) {
+    SeederParams p;
+    p.jaw.model = JawModel::half;
+    p.jaw.side = c.side;
     PunchSpec spec;
-    spec.kind = kind;
+    spec.kind = c.kind;
     spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
     const DuckbillHalves d = split_duckbill(make_punch(spec), p);
-    const double shut_at = air_bound(&d);
-    std::printf("[ measured ] %s half (%.1f g): shut in the air from %.4f N m\n",
-                punch_kind_name(kind), 1e3 * d.inertia.mass, shut_at);
-    EXPECT_NEAR(shut_at, bound, 0.0003) << punch_kind_name(kind);
+    const double shut_at = air_bound(&d, c.side);
+    const char* side = c.side == JawSide::leading ? "leading" : "trailing";
+    std::printf("[ measured ] %s %s half (%.1f g): shut in the air from %.4f N m\n",
+                punch_kind_name(c.kind), side, 1e3 * d.inertia.mass, shut_at);
+    EXPECT_NEAR(shut_at, c.bound, 0.0003) << punch_kind_name(c.kind) << " " << side;
   }
 }
 
