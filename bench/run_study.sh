@@ -24,6 +24,8 @@ ROOT="$(dirname "$BENCH")"
 PEERS="${PEERS:-$ROOT/../shared/peers}"
 WORK="${WORK:-$BENCH/work}"
 CLOD="${CLOD:-}"
+# The script works in its own folder: a relative CLOD is taken from where it was called.
+[ -n "$CLOD" ] && [ "${CLOD#/}" = "$CLOD" ] && [ -e "$CLOD" ] && CLOD="$PWD/$CLOD"
 THREADS="${THREADS:-$(nproc)}"
 BIN_DEVICE="${BIN_DEVICE:-square}"
 BIN_OUT="${BIN_OUT:-$WORK/study/bin}"

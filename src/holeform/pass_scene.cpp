@@ -75,7 +75,7 @@ std::string pass_scene_yaml(const HoleformExperiment& x, const BedInfo& bed,
     YAML::Node punch;
     punch["name"] = "punch" + suffix;
     if (p.jaw.model == JawModel::half) {
-      punch["stl"] = kPassFixedHalfStl;  // the −x half: split_duckbill
+      punch["stl"] = kPassFixedHalfStl;  // the half that does not move: split_duckbill
     } else if (device.punch) {
       // Every parameter, defaults included, so the pass scene records the reading it ran.
       punch["shape"]["kind"] = std::string("punch-") + punch_kind_name(device.punch->kind);

@@ -159,7 +159,6 @@ namespace {
 // The plate jaw's mass properties from its two boxes (plate and heel), in the jaw frame.
 MassProperties plate_jaw_inertia(const SeederParams& p) {
   const JawParams& j = p.jaw;
-  // The jaw's mass properties from its two boxes (plate and heel), in the jaw frame.
   const double w = p.punch_thickness, t = j.thickness, e = j.heel, len = j.length;
   struct Box {
     double m;
