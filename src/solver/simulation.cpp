@@ -1,5 +1,7 @@
 #include "solver/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -266,7 +268,14 @@ void Simulation::compute_pair_forces(double history_dt) {
     for (std::size_t i = 0; i < n; ++i) spin_axis_[i] = normalized_or_zero(p.angular_velocity[i]);
   }
   const std::size_t blocks = pair_shares_.blocks();
-#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
+  // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
+  // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
+  // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
+  // thread still even out the load of a flow whose blocks hold very different numbers of pairs.
+  // Blocks stay the unit of the results, so they do not depend on the thread count.
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  const int run = static_cast<int>(std::max<std::size_t>(1, blocks / (8 * threads)));
+#pragma omp parallel for schedule(dynamic, run) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
     pair_shares_.begin_block(b);
     const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
