@@ -1,11 +1,11 @@
 #pragma once
 // The duckbill jaw (seeder.jaw.model: half): the device's punch cut in two at x = split, one
 // half fixed on the wheel, the other (the +x half unless seeder.jaw.side is leading) hinged to
-// it at the root. This is how the study's
-// Figure 9 describes its seeder: "the dynamic hole-forming device rotated about the axis of the
-// fixed hole-forming device with a spring connection between them". The soil that presses up
-// on the moving half's lower faces, beyond the hinge, turns it open; what presses on its +x
-// side holds it shut. docs/holeform.md, "The jaw".
+// it at the root. This is how the study's Section 2.9 describes its seeder: "the dynamic
+// hole-forming device rotated about the axis of the fixed hole-forming device with a spring
+// connection between them". The soil that presses up on the moving half's lower faces, beyond
+// the hinge, turns it open; what presses on its outer face holds it shut. docs/holeform.md,
+// "The jaw"; what the soil does to each half: docs/results/holeform-duckbill.md.
 #include "geometry/mass_properties.hpp"
 #include "geometry/triangle_mesh.hpp"
 #include "holeform/seeder.hpp"
