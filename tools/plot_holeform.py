@@ -479,7 +479,10 @@ def pass_setup(folder, metrics, device, before):
     s["pretension"] = -s["stiffness"] * float(hinge.get("springref"))  # rest angle below the stop at 0
     s["opening_limit_deg"] = math.degrees(float(hinge.get("range").split()[1]))
     # seeder.jaw.model: half writes the punch's two halves beside the pass scene.
-    s["jaw_model"] = "half" if os.path.exists(os.path.join(folder, device, "jaw.stl")) else "plate"
+    s["jaw_model"] = "plate"
+    if os.path.exists(os.path.join(folder, device, "jaw.stl")):
+        # The leading (−x) half opens about +y, the trailing one about −y (seeder_mjcf).
+        s["jaw_model"] = "leading half" if hinge.get("axis").split()[1] == "1" else "trailing half"
     run = os.path.join(folder, device, "run.json")
     if os.path.exists(run):
         with open(run) as f:
@@ -744,7 +747,10 @@ def caveats(folder, metrics, devices, setups):
     lines.append(text)
     # The seeder: none of these numbers is the study's.
     models = {setups[d].get("jaw_model", "plate") for d in devices}
-    jaw_words = {"half": "the punch's own +x half, hinged to the fixed half at the root (the study's duckbill)",
+    jaw_words = {"trailing half": "the punch's own +x (trailing) half, hinged to the fixed half at the root "
+                                  "(the study's duckbill)",
+                 "leading half": "the punch's own −x (leading) half, hinged to the fixed half at the root "
+                                 "(the study's duckbill)",
                  "plate": "a plate with a heel hinged beside the punch (our design, not the study's)"}
     lines.append(
         "- **Seeder and jaw are assumptions.** The jaw was "
