@@ -15,8 +15,9 @@ ROOT="$(dirname "$BENCH")"
 PEERS="${PEERS:-$ROOT/../shared/peers}"
 WORK="${WORK:-$BENCH/work}"
 CLOD="${CLOD:-}"
-# The script works in its own folder: a relative CLOD is taken from where it was called.
+# The script works in its own folder: a relative CLOD or WORK is taken from where it was called.
 [ -n "$CLOD" ] && [ "${CLOD#/}" = "$CLOD" ] && [ -e "$CLOD" ] && CLOD="$PWD/$CLOD"
+[ "${WORK#/}" = "$WORK" ] && WORK="$PWD/$WORK"
 STAGES="${*:-init settle tile bench table}"
 CODES="${CODES:-clod lig lmp}"
 NS="${NS:-10000 50000 200000}"
