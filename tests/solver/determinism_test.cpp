@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <cstdio>
 #include <cstring>
 
 #include "support/falling_bed.hpp"
@@ -28,12 +27,14 @@ std::vector<double> state(const Simulation& sim) {
   return out;
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+/// Runs the falling bed of `count` particles in a `width`² x `depth` box for 400 steps on 1 and
+/// on 2 threads, and expects bit-identical states, with contacts and rebuilds along the way.
+void expect_same_state_on_one_and_two_threads(std::size_t count, double width, double depth) {
   const int saved = omp_get_max_threads();
   std::vector<std::vector<double>> states;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    auto sim = falling_bed();
+    auto sim = test::falling_bed(count, width, depth, 5, {0.1, -0.05, -0.5});
     for (int s = 0; s < 400; ++s) sim->step();
     EXPECT_GT(sim->active_pair_contacts(), 500u);
     EXPECT_GT(sim->neighbors().builds(), 2u);
@@ -44,26 +45,15 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_EQ(std::memcmp(states[0].data(), states[1].data(), states[0].size() * sizeof(double)), 0);
 }
 
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+  expect_same_state_on_one_and_two_threads(4000, 0.03, 0.06);
+}
+
 TEST(Determinism, RunsOfBlocksPerThreadGiveTheSameStateAsOneThread) {
   // The pair loop hands out runs of about blocks / (8 threads) consecutive 256-row blocks: with
   // 10,000 particles (40 blocks) that is five blocks a run on 1 thread and two on 2, so this
-  // bed, unlike the one above, takes runs longer than one block in both.
-  const int saved = omp_get_max_threads();
-  std::vector<std::vector<double>> states;
-  for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    auto sim = test::falling_bed(10000, 0.04, 0.08, 5, {0.1, -0.05, -0.5});
-    for (int s = 0; s < 400; ++s) sim->step();
-    std::printf("[ measured ] %zu acting pairs, %zu builds\n",
-                static_cast<std::size_t>(sim->active_pair_contacts()),
-                static_cast<std::size_t>(sim->neighbors().builds()));
-    EXPECT_GT(sim->active_pair_contacts(), 500u);
-    EXPECT_GT(sim->neighbors().builds(), 2u);
-    states.push_back(state(*sim));
-  }
-  omp_set_num_threads(saved);
-  ASSERT_EQ(states[0].size(), states[1].size());
-  EXPECT_EQ(std::memcmp(states[0].data(), states[1].data(), states[0].size() * sizeof(double)), 0);
+  // bed, unlike the one above (16 blocks: runs of one), takes runs longer than one block in both.
+  expect_same_state_on_one_and_two_threads(10000, 0.04, 0.08);
 }
 
 TEST(Determinism, SameSeedSameRun) {
