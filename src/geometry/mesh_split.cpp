@@ -98,7 +98,8 @@ MeshPart build_part(const std::vector<Vec3>& soup, const std::vector<TriangleInd
     // The cut runs around the section as the sides' triangles traverse their edges; the cap
     // traverses each edge the other way.
     std::vector<std::uint32_t> loop;
-    std::uint32_t start = next.begin()->first, at_vertex = start;
+    const std::uint32_t start = next.begin()->first;
+    std::uint32_t at_vertex = start;
     do {
       const auto it = next.find(at_vertex);
       if (it == next.end()) {
