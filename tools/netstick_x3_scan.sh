@@ -3,6 +3,8 @@
 # confirmation's settings with soil-soil rolling friction X3 = $1
 # (seed $2, default the confirmation's 2008), then its angle over 36 directions:
 #   tools/netstick_x3_scan.sh 0.130
+# The published angles came from a -DCLOD_NATIVE=ON build: CLOD=build-native/clod gives the same
+# binary's arithmetic; build/clod (the default) may differ in the last bits, and so in the pile.
 x3=$1; seed=${2:-2008}
 mkdir -p runs/x3scan
 out=runs/x3scan/X3-$x3-s$seed
