@@ -54,7 +54,11 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
 
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   cell_of_.resize(n);
-  cell_start_.assign(cells + 1, 0);
+  // Counting sort in place, without a second array of cell size (a funnel's grid has ten times
+  // more cells than particles, and a fresh array of that size per rebuild cost its page faults
+  // and a copy): particles of cell c are counted at c + 2, the prefix sum makes entry c + 1 the
+  // start of cell c, and filling advances it to the start of cell c + 1. One entry spare.
+  cell_start_.assign(cells + 2, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
@@ -63,12 +67,14 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     }
     const auto cell = static_cast<std::uint32_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
     cell_of_[i] = cell;
-    ++cell_start_[cell + 1];
+    ++cell_start_[cell + 2];
   }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 2; c <= cells; ++c) cell_start_[c] += cell_start_[c - 1];
   sorted_.resize(n);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    sorted_[cell_start_[cell_of_[i] + 1]++] = static_cast<std::uint32_t>(i);
+  }
+  cell_start_.pop_back();  // cells + 1 entries: cell c spans [start[c], start[c + 1])
 }
 
 void CellGrid::neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const {

@@ -22,12 +22,46 @@ class CellGrid {
   std::span<const std::uint32_t> particles_in(std::uint32_t cell) const {
     return {sorted_.data() + cell_start_[cell], sorted_.data() + cell_start_[cell + 1]};
   }
+  /// Particles of the consecutive cells first .. last, in ascending cell order and, within a
+  /// cell, ascending slot order.
+  std::span<const std::uint32_t> particles_in(std::uint32_t first, std::uint32_t last) const {
+    return {sorted_.data() + cell_start_[first], sorted_.data() + cell_start_[last + 1]};
+  }
   /// All particles ordered by cell (the spatial-sorting order).
   std::span<const std::uint32_t> sorted() const { return sorted_; }
   /// The distinct cells adjacent to (and including) `cell`, periodic images folded.
   void neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
   /// Calls visit(c) for the same cells in the same (ascending) order, without a list: the fast
   /// path for grids with no periodic axis, where the stencil is a clipped 3 x 3 x 3 block.
+  /// Calls visit(first, last) for the same cells, in the same order, merged into runs of
+  /// consecutive cells: along x the three cells of a stencil row are consecutive, so a search
+  /// pays its per-cell overhead (two index loads, a loop set-up) nine times instead of 27.
+  template <class Visit>
+  void for_each_neighbor_run(std::uint32_t cell, std::vector<std::uint32_t>& scratch,
+                             Visit&& visit) const {
+    if (periodic_[0] || periodic_[1] || periodic_[2]) {
+      neighbor_cells(cell, scratch);  // sorted and distinct
+      std::size_t k = 0;
+      while (k < scratch.size()) {
+        std::size_t end = k + 1;
+        while (end < scratch.size() && scratch[end] == scratch[end - 1] + 1) ++end;
+        visit(scratch[k], scratch[end - 1]);
+        k = end;
+      }
+      return;
+    }
+    const auto nx = static_cast<std::uint32_t>(dims_[0]), ny = static_cast<std::uint32_t>(dims_[1]),
+               nz = static_cast<std::uint32_t>(dims_[2]);
+    const std::uint32_t cx = cell % nx, cy = (cell / nx) % ny, cz = cell / (nx * ny);
+    const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx ? cx + 1 : cx;
+    const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = cy + 1 < ny ? cy + 1 : cy;
+    const std::uint32_t z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < nz ? cz + 1 : cz;
+    for (std::uint32_t z = z0; z <= z1; ++z)
+      for (std::uint32_t y = y0; y <= y1; ++y) {
+        const std::uint32_t row = (z * ny + y) * nx;
+        visit(row + x0, row + x1);
+      }
+  }
   template <class Visit>
   void for_each_neighbor_cell(std::uint32_t cell, std::vector<std::uint32_t>& scratch,
                               Visit&& visit) const {

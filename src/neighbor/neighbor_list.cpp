@@ -19,21 +19,35 @@ void regrow(std::vector<T>& v, std::size_t size) {
   v.resize(size);
 }
 
-/// Calls visit(j) for every candidate partner j > i within range of particle i.
-template <class Visit>
-void for_each_partner(std::size_t i, std::span<const Vec3> positions,
-                      std::span<const double> radius, const Domain& domain, double extra_range,
-                      const CellGrid& grid, std::vector<std::uint32_t>& scratch, Visit&& visit) {
+/// Writes every partner j > i within range of particle i at out[count...], in stencil order,
+/// and advances count. `out` only grows (its size is a capacity; count is the length), so that
+/// no element is ever initialised twice.
+///
+/// The stencil is visited as runs of consecutive cells (nine for a 3 x 3 x 3 block), and within
+/// a run the test is branch-free: every candidate is written at the end of the row and kept
+/// only if it is a partner. `j > i` is true for about half of the candidates in no pattern a
+/// predictor can learn, and the distance test for a few; as branches, and with the overhead of
+/// 27 separate cells, they were most of a funnel's rebuild time.
+void append_partners(std::size_t i, std::span<const Vec3> positions, std::span<const double> radius,
+                     const Domain& domain, double extra_range, const CellGrid& grid,
+                     std::vector<std::uint32_t>& scratch, std::vector<std::uint32_t>& out,
+                     std::size_t& count) {
   const Vec3 xi = positions[i];
   const double ri = radius[i] + extra_range;
-  grid.for_each_neighbor_cell(grid.cell_of(i), scratch, [&](std::uint32_t cell) {
-    for (std::uint32_t j : grid.particles_in(cell)) {
-      if (j <= i) continue;
-      const Vec3 d = domain.minimum_image(xi - positions[j]);
-      const double reach = ri + radius[j];
-      if (norm2(d) < reach * reach) visit(j);
-    }
-  });
+  const auto self = static_cast<std::uint32_t>(i);
+  const bool periodic = domain.any_periodic();
+  grid.for_each_neighbor_run(
+      grid.cell_of(i), scratch, [&](std::uint32_t first, std::uint32_t last) {
+        const std::span<const std::uint32_t> members = grid.particles_in(first, last);
+        if (count + members.size() > out.size()) out.resize(2 * (count + members.size()));
+        std::uint32_t* row = out.data();
+        for (const std::uint32_t j : members) {
+          const Vec3 d = periodic ? domain.minimum_image(xi - positions[j]) : xi - positions[j];
+          const double reach = ri + radius[j];
+          row[count] = j;
+          count += static_cast<std::size_t>((j > self) & (norm2(d) < reach * reach));
+        }
+      });
 }
 
 }  // namespace
@@ -63,13 +77,12 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < blocks; ++b) {
       std::vector<std::uint32_t>& out = block_partners_[b];
-      out.clear();
+      std::size_t count = 0;
       const std::size_t end = std::min(n, (b + 1) * kRowBlock);
       for (std::size_t i = b * kRowBlock; i < end; ++i) {
-        const std::size_t before = out.size();
-        for_each_partner(i, positions, radius, domain, extra_range, grid_, scratch,
-                         [&](std::uint32_t j) { out.push_back(j); });
-        offsets[i + 1] = out.size() - before;
+        const std::size_t before = count;
+        append_partners(i, positions, radius, domain, extra_range, grid_, scratch, out, count);
+        offsets[i + 1] = count - before;
       }
     }
   }
@@ -89,8 +102,10 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::vector<std::uint32_t>& found = block_partners_[b];
     const std::size_t first = offsets[b * kRowBlock];
-    std::copy(found.begin(), found.end(), partner_.begin() + static_cast<std::ptrdiff_t>(first));
     const std::size_t end = std::min(n, (b + 1) * kRowBlock);
+    // The block's partners are the first (offsets[end] - first) entries of its buffer.
+    std::copy_n(found.begin(), offsets[end] - first,
+                partner_.begin() + static_cast<std::ptrdiff_t>(first));
     for (std::size_t i = b * kRowBlock; i < end; ++i) {
       const std::size_t oi = have_old ? old_slot[i] : kNewSlot;
       for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {

@@ -96,25 +96,45 @@ void MeshContacts::build_triangle_grid(const std::vector<MeshBody>& meshes, doub
   };
   const std::size_t cells = static_cast<std::size_t>(g.dims[0] * g.dims[1] * g.dims[2]);
   std::vector<std::uint32_t> count(cells + 1, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t k = 0; k < boxes.size(); ++k) {
-      std::int64_t c0[3], c1[3];
-      for (int a = 0; a < 3; ++a) span_of(boxes[k], a, c0[a], c1[a]);
-      for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
-        for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-          for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
-            const auto c = static_cast<std::size_t>((z * g.dims[1] + y) * g.dims[0] + x);
-            if (pass == 0) {
-              ++count[c + 1];
-            } else {
-              g.items[count[c]++] = codes[k];
-            }
-          }
-    }
-    if (pass == 0) {
-      for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
-      g.start = count;
-      g.items.resize(count[cells]);
+  // A slanted triangle's box covers many cells that the triangle itself is far from: the box of
+  // one side of a funnel spans the cone's whole interior. A particle of cell C looks for the
+  // triangles within cell/2 of it, and is within size * sqrt(3)/2 of C's centre, so a triangle
+  // farther than the sum from the centre can be nobody's candidate there. Keeping it out of C
+  // changes no candidate list (those are tested against each particle's own reach), only the
+  // work of finding them. The margin covers the rounding of the distance.
+  const double keep = (0.5 * cell + 0.5 * std::sqrt(3.0) * size) * (1.0 + 1e-9) + 1e-12;
+  const auto near_cell = [&](std::size_t k, std::int64_t x, std::int64_t y, std::int64_t z) {
+    const Vec3 centre{lo[0] + (static_cast<double>(x) + 0.5) * size,
+                      lo[1] + (static_cast<double>(y) + 0.5) * size,
+                      lo[2] + (static_cast<double>(z) + 0.5) * size};
+    const MeshBody& body = meshes[codes[k] >> 32];
+    const TriangleIndices& tri = body.local.triangles[codes[k] & 0xffffffffu];
+    const ClosestPoint cp = closest_point_on_triangle(centre, body.world[tri[0]],
+                                                      body.world[tri[1]], body.world[tri[2]]);
+    return norm2(centre - cp.point) <= keep * keep;
+  };
+  // Which cells each triangle keeps, found once (the second pass would test them again).
+  std::vector<std::uint32_t> kept_cells;
+  std::vector<std::size_t> kept_start(boxes.size() + 1, 0);
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    std::int64_t c0[3], c1[3];
+    for (int a = 0; a < 3; ++a) span_of(boxes[k], a, c0[a], c1[a]);
+    for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
+      for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
+        for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
+          if (!near_cell(k, x, y, z)) continue;
+          const auto c = static_cast<std::size_t>((z * g.dims[1] + y) * g.dims[0] + x);
+          kept_cells.push_back(static_cast<std::uint32_t>(c));
+          ++count[c + 1];
+        }
+    kept_start[k + 1] = kept_cells.size();
+  }
+  for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+  g.start = count;
+  g.items.resize(count[cells]);
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    for (std::size_t q = kept_start[k]; q < kept_start[k + 1]; ++q) {
+      g.items[count[kept_cells[q]]++] = codes[k];
     }
   }
 }
@@ -135,7 +155,9 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   bool any_moves = false;
   for (const MeshBody& body : meshes) any_moves = any_moves || body.moves();
   if (any_moves || !grid_valid_ || cell > grid_cell_) {
-    build_triangle_grid(meshes, cell);
+    // A static grid is built a quarter coarser than needed, so that an adaptive skin growing
+    // by a little does not rebuild it at every list build.
+    build_triangle_grid(meshes, any_moves ? cell : 1.25 * cell);
     grid_valid_ = !any_moves;
   }
   const TriangleGrid& grid = grid_;
@@ -144,11 +166,20 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   // particles search in parallel into their own buffers, joined in block order.
   constexpr std::size_t kBlock = 2048;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::uint64_t>> found(blocks);
-  std::vector<std::uint32_t> offsets(n + 1, 0), cand_mesh, cand_tri;
+  // The new arrays are built in the spares of the last build (capacity kept: fresh buffers of
+  // this size cost their page faults at every rebuild) and swapped in at the end.
+  std::vector<std::vector<std::uint64_t>>& found = spare_.found;
+  found.resize(blocks);
+  std::vector<std::uint32_t>& offsets = spare_.offsets;
+  std::vector<std::uint32_t>& cand_mesh = spare_.candidate_mesh;
+  std::vector<std::uint32_t>& cand_tri = spare_.candidate_triangle;
+  offsets.assign(n + 1, 0);
+  cand_mesh.clear();
+  cand_tri.clear();
 #pragma omp parallel for schedule(dynamic, 1) if (n > 2 * kBlock)
   for (std::size_t b = 0; b < blocks; ++b) {
     std::vector<std::uint64_t>& out = found[b];
+    out.clear();
     const std::size_t end = std::min(n, (b + 1) * kBlock);
     for (std::size_t i = b * kBlock; i < end; ++i) {
       const Vec3& x = p.position[i];
@@ -182,8 +213,10 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   }
 
   // Slots: particles with candidates get kSlots, carrying what they had at the last build.
-  std::vector<std::int32_t> base(n, -1);
-  std::vector<MeshContactSlot> slots;
+  std::vector<std::int32_t>& base = spare_.slot_base;
+  std::vector<MeshContactSlot>& slots = spare_.slots;
+  base.assign(n, -1);
+  slots.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t old =
         (i < old_slot.size() && old_slot[i] < previous_count && old_slot[i] < slot_base_.size())
@@ -205,8 +238,8 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   candidate_triangle_.swap(cand_tri);
   slot_base_.swap(base);
   slots_.swap(slots);
-  world_at_build_.clear();
-  for (const MeshBody& body : meshes) world_at_build_.push_back(body.world);
+  world_at_build_.resize(meshes.size());
+  for (std::size_t m = 0; m < meshes.size(); ++m) world_at_build_[m] = meshes[m].world;
 }
 
 double MeshContacts::max_mesh_displacement(const std::vector<MeshBody>& meshes) const {

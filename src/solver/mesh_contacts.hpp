@@ -79,6 +79,14 @@ class MeshContacts {
   std::vector<std::int32_t> slot_base_;  // per particle: first of its kSlots slots, or -1
   std::vector<MeshContactSlot> slots_;
   std::vector<std::vector<Vec3>> world_at_build_;
+  // The previous build's arrays, reused by the next one (swapped with the live ones).
+  struct Spare {
+    std::vector<std::vector<std::uint64_t>> found;  // per block of particles: candidate codes
+    std::vector<std::uint32_t> offsets, candidate_mesh, candidate_triangle;
+    std::vector<std::int32_t> slot_base;
+    std::vector<MeshContactSlot> slots;
+  };
+  Spare spare_;
   // The triangle grid, kept while no mesh moves (static funnels, bins): a dense grid over the
   // meshes' grown bounding box; items are (mesh << 32 | triangle) codes in CSR form.
   struct TriangleGrid {

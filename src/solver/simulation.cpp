@@ -139,8 +139,9 @@ void Simulation::rebuild() {
   for (Vec3& x : particles_.position) domain_.wrap(x);
 
   // New slot k holds old slot order[k]: lost particles dropped, periodically sorted by cell.
-  std::vector<std::size_t> order;
-  order.reserve(n);
+  // The buffers are members so that a rebuild allocates nothing in the usual case.
+  std::vector<std::size_t>& order = rebuild_order_;
+  order.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (!domain_.outside(particles_.position[i])) order.push_back(i);
   }
@@ -154,14 +155,11 @@ void Simulation::rebuild() {
   const bool sort =
       neighbors_.builds() % static_cast<std::size_t>(std::max(1, settings_.sort_every)) == 0;
   if (sort && !order.empty()) {
-    CellGrid grid;
-    grid.build(particles_.position, domain_, cell_size);
-    std::vector<std::size_t> sorted;
-    sorted.reserve(order.size());
-    for (std::uint32_t i : grid.sorted()) {
-      if (!domain_.outside(particles_.position[i])) sorted.push_back(i);
+    sort_grid_.build(particles_.position, domain_, cell_size);
+    order.clear();
+    for (std::uint32_t i : sort_grid_.sorted()) {
+      if (!domain_.outside(particles_.position[i])) order.push_back(i);
     }
-    order.swap(sorted);
   }
   const bool identity = order.size() == n && std::is_sorted(order.begin(), order.end());
   if (!identity) {
@@ -174,7 +172,8 @@ void Simulation::rebuild() {
     wall_history_.swap(history);
   }
   // Particles inserted since the last build have no history in the old list.
-  std::vector<std::size_t> old_slot(order);
+  std::vector<std::size_t>& old_slot = rebuild_old_slot_;
+  old_slot.assign(order.begin(), order.end());
   for (std::size_t& s : old_slot) {
     if (s >= listed_count_) s = NeighborList::kNewSlot;
   }

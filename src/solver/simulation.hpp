@@ -174,6 +174,10 @@ class Simulation {
   SimulationSettings settings_;
   NeighborList neighbors_;
   PhaseTimers timers_;
+  // Scratch of rebuild(), kept so that a rebuild allocates nothing (fresh buffers of this size
+  // come from the kernel, and their first-touch page faults were a sizeable part of a rebuild).
+  CellGrid sort_grid_;
+  std::vector<std::size_t> rebuild_order_, rebuild_old_slot_;
 
   double skin_ = 0.0;
   double r_min_ = 5e-4;  // smallest particle radius, present or to come (m)

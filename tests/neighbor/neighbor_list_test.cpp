@@ -79,6 +79,16 @@ TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
       EXPECT_LT(slot_pair[slot], slot_pair[slot + 1]);
   }
   EXPECT_EQ(list.incoming_end(c.x.size() - 1), list.pair_count());
+  // Each row is in stencil order: ascending cell, then ascending slot within a cell. The sums
+  // over a row, and so every result, depend on that order; a search that visits the cells in
+  // runs or skips some of them must give the same rows as one that visits each cell.
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    for (std::size_t k = list.row_begin(i); k + 1 < list.row_end(i); ++k) {
+      const std::uint32_t a = list.partner(k), b = list.partner(k + 1);
+      const auto key = [&](std::uint32_t j) { return std::pair{list.grid().cell_of(j), j}; };
+      EXPECT_LT(key(a), key(b)) << "row " << i;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Periodicity, NeighborListVsBruteForce,

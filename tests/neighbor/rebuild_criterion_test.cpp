@@ -177,6 +177,54 @@ TEST(RebuildCriterion, AToolOnlySearchReachesAsFarAsTheParticleHasAlreadyMoved) 
   EXPECT_EQ(sim.neighbors().builds(), 1u) << "one sphere: its list is never rebuilt";
 }
 
+TEST(RebuildCriterion, TheCandidatesOfAStaticSlantedMeshAreExactlyTheTrianglesWithinReach) {
+  // A funnel of four long bands: each triangle's box covers much of the cone's inside, where the
+  // triangle grid keeps a triangle only in the cells it can reach. Spheres fill the funnel's box
+  // on a lattice, inside, outside and across the wall (they only need to be listed, not to
+  // move). With a short and a long fixed skin (the grid's cell follows the skin), each sphere's
+  // candidates must be exactly the triangles within r + skin of it.
+  MaterialTable table({test::soil(), test::steel()});
+  Interaction dry;
+  dry.restitution = 0.5;
+  dry.static_friction = 0.5;
+  for (int a = 0; a < 2; ++a)
+    for (int b = a; b < 2; ++b) table.set_interaction(a, b, dry);
+  const double r = 0.6e-3;
+  for (const double skin : {0.3e-3, 1.1e-3}) {
+    SimulationSettings settings;
+    settings.time_step = 1e-6;
+    settings.skin = skin;
+    Simulation sim(MaterialTable(table), Domain{}, {}, settings);
+    for (int i = 0; i < 24; ++i)
+      for (int j = 0; j < 24; ++j)
+        for (int k = 0; k < 12; ++k) {
+          sim.add_particle(test::sphere(
+              {-0.0155 + i * 1.35e-3, -0.0155 + j * 1.35e-3, -0.001 + k * 1.9e-3}, r, {}));
+        }
+    MeshBody funnel;
+    funnel.name = "funnel";
+    funnel.local = make_funnel({0.030, 0.008, 0.020, 16, 4});
+    funnel.material = 1;
+    sim.add_mesh(funnel);
+    sim.initialize();
+    const Particles& p = sim.particles();
+    const MeshBody& tool = sim.meshes()[0];
+    std::size_t candidates = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::uint32_t t = 0; t < tool.local.triangles.size(); ++t) {
+        const TriangleIndices& tri = tool.local.triangles[t];
+        const ClosestPoint cp = closest_point_on_triangle(p.position[i], tool.world[tri[0]],
+                                                          tool.world[tri[1]], tool.world[tri[2]]);
+        const bool within = norm2(p.position[i] - cp.point) < (r + skin) * (r + skin);
+        ASSERT_EQ(sim.mesh_contacts().is_candidate(i, 0, t), within)
+            << "particle " << i << ", triangle " << t << ", skin " << skin;
+        candidates += within ? 1 : 0;
+      }
+    }
+    EXPECT_GT(candidates, 1000u) << "many spheres lie near the wall";
+  }
+}
+
 TEST(RebuildCriterion, AdaptiveSkinIsAtItsFloorAtRestAndGrowsWithSpeed) {
   auto still = gas(0.0, 1);
   still->step();
