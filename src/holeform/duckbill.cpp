@@ -9,6 +9,12 @@ namespace clod {
 
 DuckbillHalves split_duckbill(const TriangleMesh& punch, const SeederParams& seeder) {
   const JawParams& j = seeder.jaw;
+  const double length = -bounding_box(punch).min.z;  // the root is at z = 0, the tip below
+  if (!(j.hinge_depth < length)) {
+    throw std::invalid_argument("seeder.jaw.hinge_depth = " + std::to_string(j.hinge_depth) +
+                                " m lies below the punch's tip (" + std::to_string(length) +
+                                " m below the root); choose a depth between 0 and the length");
+  }
   MeshSplit halves;
   try {
     halves = split_mesh(punch, {j.split, 0, 0}, {1, 0, 0});

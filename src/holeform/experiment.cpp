@@ -183,6 +183,11 @@ HoleformExperiment read_experiment(const std::string& path,
       x.devices.push_back(std::move(device));
     }
   }
+  if (x.seeder.jaw.model != JawModel::half && x.seeder.jaw.hinge_depth != 0.0) {
+    top.fail("seeder",
+             "jaw: hinge_depth places the duckbill's hinge (jaw.model: half); the plate "
+             "jaw hangs from the root. Set jaw.model: half or leave hinge_depth out");
+  }
   // A duckbill jaw needs each punch cut in two closed halves: found now, not after the bed.
   if (x.seeder.jaw.model == JawModel::half) {
     for (const HoleformDevice& device : x.devices) {

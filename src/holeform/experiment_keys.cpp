@@ -66,6 +66,8 @@ const KeyTable<JawParams>& jaw_keys() {
                    {{"trailing", JawSide::trailing}, {"leading", JawSide::leading}}, "jaw side",
                    "trailing or leading", "half: the +x (trailing) or -x (leading) half moves"),
       number("split", &S::split, "m", kAny, "half: x of the cut, punch frame"),
+      number("hinge_depth", &S::hinge_depth, "m", kNonNegative,
+             "half: hinge on the cut this far below the root"),
       number("wall", &S::wall, "m", kNonNegative, "half: sheet thickness; 0 = solid"),
       number("length", &S::length, "m", kPositive, "hinge to heel"),
       number("thickness", &S::thickness, "m", kPositive, "plate thickness"),

@@ -143,7 +143,7 @@ MountPlacement punch_mount(const SeederParams& p, const SeederLayout& l, int k) 
 }
 
 Vec3 jaw_hinge_in_punch(const SeederParams& p) {
-  if (p.jaw.model == JawModel::half) return {p.jaw.split, 0, 0};
+  if (p.jaw.model == JawModel::half) return {p.jaw.split, 0, -p.jaw.hinge_depth};
   return {0.5 * p.punch_width + p.jaw.clearance, 0, 0};
 }
 

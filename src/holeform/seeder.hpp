@@ -32,6 +32,9 @@ struct JawParams {
   JawModel model = JawModel::plate;
   JawSide side = JawSide::trailing;  ///< half: which half moves
   double split = 0.0;                ///< half: x of the cut through the punch, punch frame (m)
+  /// half: how far below the root the hinge lies on the cut, along the punch axis (m); 0 = at
+  /// the root. Soil on the jaw's outer face above a lower hinge turns it open.
+  double hinge_depth = 0.0;
   double wall = 0.0015;       ///< half: sheet thickness for its mass and inertia (m); 0 = solid
   double length = 0.045;      ///< plate: hinge to heel, along the punch (m)
   double thickness = 0.002;   ///< m

@@ -262,6 +262,25 @@ TEST(HoleformDevices, ADuckbillPassReadsBothHalvesAndTheJawIsHingedOnTheCut) {
   // A cut outside the punch is refused when the experiment is read, naming the key.
   const std::string e = error_of(f.experiment("seeder: {jaw: {model: half, split: 0.05}}\n"));
   EXPECT_NE(e.find("seeder.jaw.split"), std::string::npos) << e;
+  // A hinge lower on the cut: the jaw's STL is placed that far down the punch.
+  const HoleformExperiment lower = load_holeform_experiment(
+      f.experiment("devices: [square]\nseeder: {jaw: {model: half, hinge_depth: 0.03}}\n"));
+  const YAML::Node placed = YAML::Load(pass_scene(lower, lower.devices[0]))["meshes"];
+  double moved2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double step =
+        placed[1]["translate"][k].as<double>() - placed[0]["translate"][k].as<double>();
+    moved2 += step * step;
+  }
+  EXPECT_NEAR(std::sqrt(moved2), 0.03, 1e-9);
+  // The plate jaw hangs from the root: a hinge depth for it is refused, naming the key, and so
+  // is a hinge below the punch's tip.
+  const std::string plate = error_of(f.experiment("seeder: {jaw: {hinge_depth: 0.02}}\n"));
+  EXPECT_NE(plate.find("hinge_depth"), std::string::npos) << plate;
+  EXPECT_NE(plate.find("jaw.model: half"), std::string::npos) << plate;
+  const std::string deep =
+      error_of(f.experiment("seeder: {jaw: {model: half, hinge_depth: 0.2}}\n"));
+  EXPECT_NE(deep.find("seeder.jaw.hinge_depth"), std::string::npos) << deep;
 }
 
 TEST(HoleformDevices, BinResizesTheBedScene) {

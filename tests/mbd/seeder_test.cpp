@@ -176,6 +176,45 @@ TEST(SeederModel, TheDuckbillHalfIsHingedAtTheRootOnTheCutAndWeighsItsSheet) {
               1e-9 * signed_volume(punch));
 }
 
+TEST(SeederModel, ALowerHingeMovesTheJawFrameAndItsMountDownTheCut) {
+  // seeder.jaw.hinge_depth puts the duckbill's hinge on the cut, that far below the root along
+  // the punch axis. The jaw frame's origin is the hinge, so the same half lies 30 mm higher in
+  // it, its mass is the same, and its centre is 30 mm nearer the hinge's height; the MJCF body
+  // sits 30 mm further down the mounted punch. A hinge below the tip is refused.
+  SeederParams at_root;
+  at_root.jaw.model = JawModel::half;
+  SeederParams lower = at_root;
+  lower.jaw.hinge_depth = 0.030;
+  PunchSpec spec;
+  spec.kind = PunchKind::cone;
+  spec.size() = {at_root.punch_length, at_root.punch_width, at_root.punch_thickness};
+  const TriangleMesh punch = make_punch(spec);
+  const DuckbillHalves a = split_duckbill(punch, at_root), b = split_duckbill(punch, lower);
+  ASSERT_EQ(a.jaw.vertices.size(), b.jaw.vertices.size());
+  for (std::size_t v = 0; v < a.jaw.vertices.size(); ++v) {
+    EXPECT_LT(norm(b.jaw.vertices[v] - (a.jaw.vertices[v] + Vec3{0, 0, 0.030})), 1e-12);
+  }
+  EXPECT_NEAR(b.inertia.mass, a.inertia.mass, 1e-12);
+  EXPECT_NEAR(b.inertia.centre.z - a.inertia.centre.z, 0.030, 1e-9);
+  // Part of the half now lies above its hinge: soil pushing on that part's outer face turns it
+  // open, where below the hinge it presses it shut.
+  EXPECT_GT(bounding_box(b.jaw).max.z, 0.029);
+  const SeederLayout l = layout_seeder(lower, 0.05, {0.12, 0.04, 0.05});
+  const Vec3 down = jaw_mount(lower, l, 0).translation - jaw_mount(at_root, l, 0).translation;
+  EXPECT_NEAR(norm(down), 0.030, 1e-12);
+  const Vec3 tip_dir = punch_tip(lower, l, 0, l.start_time) - punch_mount(lower, l, 0).translation;
+  EXPECT_NEAR(dot(down, tip_dir) / (norm(down) * norm(tip_dir)), 1.0, 1e-3)
+      << "the hinge moves down the punch, towards its tip";
+  SeederParams below_tip = at_root;
+  below_tip.jaw.hinge_depth = 0.080;
+  try {
+    split_duckbill(punch, below_tip);
+    ADD_FAILURE() << "a hinge 80 mm below the root of a 74 mm punch was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("seeder.jaw.hinge_depth"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension) {
   // The duckbill half's centre lies below the hinge, so as the wheel turns the punch its weight
   // swings the jaw open on one side of the stroke: the air bound of docs/holeform.md's
