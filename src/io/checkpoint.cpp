@@ -251,6 +251,8 @@ void write_state(const std::string& path, const State& s, const std::string& dig
   w.vector(s.mesh_contacts.slot_base);
   write_slots(w, s.mesh_contacts.slots);
   w.vector(s.mesh_contacts.world_at_build);
+  w.vector(s.mesh_contacts.reference_position);
+  w.value(s.mesh_contacts.skin);
   w.value(static_cast<std::uint8_t>(mechanism ? 1 : 0));
   if (mechanism) write_mechanism(w, *mechanism);
   // The payload's FNV-1a 64 digest as its last 16 hex digits: a damaged file is refused on
@@ -369,6 +371,8 @@ LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path) {
   s.mesh_contacts.slot_base = r.vector<std::int32_t>();
   s.mesh_contacts.slots = read_slots(r);
   s.mesh_contacts.world_at_build = r.vector<Vec3>();
+  s.mesh_contacts.reference_position = r.vector<Vec3>();
+  s.mesh_contacts.skin = r.value<double>();
   const auto has_mechanism = r.value<std::uint8_t>();
   if (has_mechanism > 1) throw InputError(path + ": checkpoint is damaged (mechanism)");
   if (has_mechanism == 1) out.mechanism = read_mechanism(r);

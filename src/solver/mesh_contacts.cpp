@@ -139,10 +139,11 @@ void MeshContacts::build_triangle_grid(const std::vector<MeshBody>& meshes, doub
   }
 }
 
-void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes,
-                         double extra_range, std::span<const std::size_t> old_slot,
+void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes, double skin,
+                         double gap, std::span<const std::size_t> old_slot,
                          std::size_t previous_count) {
   const std::size_t n = p.size();
+  const double extra_range = skin + gap;
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   const double reach = r_max + extra_range;
@@ -240,6 +241,8 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
   slots_.swap(slots);
   world_at_build_.resize(meshes.size());
   for (std::size_t m = 0; m < meshes.size(); ++m) world_at_build_[m] = meshes[m].world;
+  reference_position_ = p.position;
+  skin_ = skin;
 }
 
 double MeshContacts::max_mesh_displacement(const std::vector<MeshBody>& meshes) const {
@@ -254,7 +257,9 @@ double MeshContacts::max_mesh_displacement(const std::vector<MeshBody>& meshes) 
 }
 
 MeshContacts::Saved MeshContacts::save() const {
-  Saved saved{offsets_, candidate_mesh_, candidate_triangle_, slot_base_, slots_, {}};
+  Saved saved{
+      offsets_, candidate_mesh_, candidate_triangle_, slot_base_, slots_, {}, reference_position_,
+      skin_};
   for (const auto& world : world_at_build_) {
     saved.world_at_build.insert(saved.world_at_build.end(), world.begin(), world.end());
   }
@@ -267,6 +272,8 @@ void MeshContacts::restore(Saved saved, const std::vector<MeshBody>& meshes) {
   candidate_triangle_ = std::move(saved.candidate_triangle);
   slot_base_ = std::move(saved.slot_base);
   slots_ = std::move(saved.slots);
+  reference_position_ = std::move(saved.reference_position);
+  skin_ = saved.skin;
   world_at_build_.clear();
   std::size_t at = 0;
   for (const MeshBody& body : meshes) {

@@ -45,10 +45,18 @@ class MeshContacts {
  public:
   static constexpr int kSlots = 4;
 
-  /// Rebuilds the candidate lists. `old_slot[k]` is particle k's slot at the previous build
-  /// (or a value >= the previous particle count for new particles), to carry the history.
-  void build(const Particles& particles, const std::vector<MeshBody>& meshes, double extra_range,
-             std::span<const std::size_t> old_slot, std::size_t previous_count);
+  /// Rebuilds the candidate lists: the triangles within R + skin + `gap` of each particle.
+  /// `old_slot[k]` is particle k's slot at the previous build (or a value >= the previous
+  /// particle count for new particles), to carry the history. The lists stay complete while a
+  /// particle's displacement from where it was at this build (reference_positions()) plus the
+  /// largest tool displacement stays within `skin`.
+  void build(const Particles& particles, const std::vector<MeshBody>& meshes, double skin,
+             double gap, std::span<const std::size_t> old_slot, std::size_t previous_count);
+  /// Where the particles were at the last build, and the skin it reached beyond their range.
+  const std::vector<Vec3>& reference_positions() const { return reference_position_; }
+  double skin() const { return skin_; }
+  /// Whether the lists are for exactly `particles` particles (none added or lost since).
+  bool covers(std::size_t particles) const { return slot_base_.size() == particles; }
 
   /// Evaluates the contacts of particle i and adds the reactions to mesh_force/mesh_torque
   /// (indexed by mesh; torques about each mesh's reference point).
@@ -68,7 +76,9 @@ class MeshContacts {
     std::vector<std::uint32_t> offsets, candidate_mesh, candidate_triangle;
     std::vector<std::int32_t> slot_base;
     std::vector<MeshContactSlot> slots;
-    std::vector<Vec3> world_at_build;  ///< all meshes' vertices, concatenated
+    std::vector<Vec3> world_at_build;      ///< all meshes' vertices, concatenated
+    std::vector<Vec3> reference_position;  ///< the particles' positions at the build
+    double skin = 0.0;
   };
   Saved save() const;
   void restore(Saved saved, const std::vector<MeshBody>& meshes);
@@ -79,6 +89,8 @@ class MeshContacts {
   std::vector<std::int32_t> slot_base_;  // per particle: first of its kSlots slots, or -1
   std::vector<MeshContactSlot> slots_;
   std::vector<std::vector<Vec3>> world_at_build_;
+  std::vector<Vec3> reference_position_;  // the particles' positions at the last build
+  double skin_ = 0.0;                     // the reach beyond R + gap of that build (m)
   // The previous build's arrays, reused by the next one (swapped with the live ones).
   struct Spare {
     std::vector<std::vector<std::uint64_t>> found;  // per block of particles: candidate codes

@@ -130,13 +130,18 @@ double Simulation::adaptive_skin() const {
   return std::clamp(std::isfinite(wanted) ? wanted : ceiling, floor, ceiling);
 }
 
-void Simulation::rebuild() {
+void Simulation::rebuild(bool tools_stale) {
   ScopedPhase phase(timers_.neighbor);
   // Before the positions wrap: the displacements since the last rebuild are gravity's work.
   if (energy_tracking_) check_energy();
   const std::size_t n = particles_.size();
   const std::size_t walls = walls_.size();
-  for (Vec3& x : particles_.position) domain_.wrap(x);
+  bool wrapped = false;
+  for (Vec3& x : particles_.position) {
+    const Vec3 before = x;
+    domain_.wrap(x);
+    wrapped = wrapped || !(x == before);
+  }
 
   // New slot k holds old slot order[k]: lost particles dropped, periodically sorted by cell.
   // The buffers are members so that a rebuild allocates nothing in the usual case.
@@ -186,8 +191,14 @@ void Simulation::rebuild() {
   }
   neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
   gravity_work_counted_ = 0.0;  // displacements count from the new reference positions
-  if (!meshes_.empty()) {
-    mesh_contacts_.build(particles_, meshes_, extra, old_slot, listed_count_);
+  // The tools' candidates are kept while they are complete (their own criterion, in step())
+  // and every particle keeps its slot and its place: only a sort, a loss, an insertion or a
+  // periodic wrap makes them search again here. In a flow past a static tool (a funnel) they
+  // then last about two of the particle list's builds.
+  const bool keep_tool_candidates =
+      !tools_stale && identity && !wrapped && mesh_contacts_.covers(n);
+  if (!meshes_.empty() && !keep_tool_candidates) {
+    mesh_contacts_.build(particles_, meshes_, skin_, cohesive_gap_bound_, old_slot, listed_count_);
   }
   reference_position_ = particles_.position;
   listed_count_ = particles_.size();
@@ -228,19 +239,15 @@ void Simulation::find_wall_candidates() {
   }
 }
 
-void Simulation::rebuild_tool_candidates(double particle_moved) {
+void Simulation::rebuild_tool_candidates() {
   ScopedPhase phase(timers_.neighbor);
-  // Only a tool has moved far: no particle pair can have come into range, so the particle list
-  // stands and only the particles' candidate triangles are searched again, from where the
-  // particles are now. Those stay complete while a particle's displacement plus the tool's since
-  // this search stay within the skin; the criterion in step() measures the particle's from the
-  // list's reference positions instead, and the particle may already have used `particle_moved`
-  // of that, so this search reaches that much farther (docs/performance.md).
+  // The particle list stands; only the particles' candidate triangles are searched again, from
+  // where the particles are now, which becomes the candidates' own reference (see step()).
   const std::size_t n = particles_.size();
-  std::vector<std::size_t> same_slot(n);
+  std::vector<std::size_t>& same_slot = rebuild_old_slot_;
+  same_slot.resize(n);
   for (std::size_t i = 0; i < n; ++i) same_slot[i] = i;
-  mesh_contacts_.build(particles_, meshes_, skin_ + cohesive_gap_bound_ + particle_moved, same_slot,
-                       listed_count_);
+  mesh_contacts_.build(particles_, meshes_, skin_, cohesive_gap_bound_, same_slot, listed_count_);
   ++tool_rebuilds_;
 }
 
@@ -430,9 +437,15 @@ void Simulation::step() {
   // can come into range only once its two particles together moved more than the skin.
   TopTwo moved;
   int too_fast = 0;
+  // The largest squared displacement since the tools' candidates were searched (their own
+  // reference positions, which the particle list's rebuilds may keep).
+  double tool_moved2 = 0.0;
   {
     ScopedPhase phase(timers_.integrate);
     const Vec3* x0 = reference_position_.data();
+    const std::vector<Vec3>& tool_reference = mesh_contacts_.reference_positions();
+    const Vec3* xm = tool_reference.data();
+    const std::size_t tracked = meshes_.empty() ? 0 : std::min(n, tool_reference.size());
     // A step moves a particle more than max_step_motion x its radius r once |v|^2 > fast2 r^2.
     const double fast2 = settings_.max_step_motion > 0.0
                              ? settings_.max_step_motion * settings_.max_step_motion / (dt * dt)
@@ -440,8 +453,8 @@ void Simulation::step() {
     const bool relax = time_ < settings_.relax_time;
     const double relax_speed = settings_.relax_speed;
     // clang-format off
-#pragma omp parallel for reduction(top_two : moved) reduction(| : too_fast) schedule(static) \
-    if (n > kParallelMinimum)
+#pragma omp parallel for reduction(top_two : moved) reduction(| : too_fast) \
+    reduction(max : tool_moved2) schedule(static) if (n > kParallelMinimum)
     // clang-format on
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
@@ -458,6 +471,7 @@ void Simulation::step() {
       p.position[i] = finite && !fast ? x : p.position[i];
       moved.add(finite ? d2 : 1e301);
       too_fast |= fast ? 1 : 0;
+      if (i < tracked) tool_moved2 = std::max(tool_moved2, finite ? norm2(x - xm[i]) : 1e301);
     }
   }
   time_ += dt;
@@ -473,12 +487,17 @@ void Simulation::step() {
     tool_moved = mesh_contacts_.max_mesh_displacement(meshes_);
   }
   const double first = std::sqrt(moved.first), second = std::sqrt(moved.second);
-  // Without particles a moving tool has nothing to find (and the skin may still be zero).
-  const bool tool_rebuild = n > 0 && tool_moved + first > skin_;
+  // The tools' candidates are complete while a particle's displacement from where they were
+  // searched plus the tool's since then stays within the skin they were searched with. They
+  // are searched again on their own when only that fails, and kept by a list rebuild when it
+  // holds. Without particles a moving tool has nothing to find (and the skin may still be zero).
+  const bool tools_stale =
+      n > 0 && !meshes_.empty() &&
+      (!mesh_contacts_.covers(n) || tool_moved + std::sqrt(tool_moved2) > mesh_contacts_.skin());
   if (pending_insertions_ || first + second > skin_) {
-    rebuild();
-  } else if (tool_rebuild) {
-    rebuild_tool_candidates(first);
+    rebuild(tools_stale);
+  } else if (tools_stale) {
+    rebuild_tool_candidates();
   }
   compute_forces(dt, true);
   if (time_ < settings_.relax_time) {

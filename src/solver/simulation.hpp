@@ -134,9 +134,12 @@ class Simulation {
   Vec3 wall_group_force(int group) const;
 
  private:
-  void rebuild();
-  /// Searches only the tools' candidate triangles again, when only a tool moved far enough.
-  void rebuild_tool_candidates(double particle_moved);
+  /// Rebuilds the particle list. The tools' candidates are searched again too when
+  /// `tools_stale` (they may miss a triangle now in range), or when the particles do not keep
+  /// their slots and places (a sort, a loss, an insertion, a periodic wrap); otherwise kept.
+  void rebuild(bool tools_stale = true);
+  /// Searches only the tools' candidate triangles again, from where the particles are now.
+  void rebuild_tool_candidates();
   /// The skin for the next list when the scene sets none: long enough for about eight steps
   /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
   double adaptive_skin() const;

@@ -126,14 +126,15 @@ TEST(RebuildCriterion, EveryTriangleOfAMovingToolInRangeIsACandidateAtEveryStep)
   EXPECT_GT(sim->tool_rebuilds(), 20u) << "the tool's candidates alone were searched again";
 }
 
-TEST(RebuildCriterion, AToolOnlySearchReachesAsFarAsTheParticleHasAlreadyMoved) {
-  // One sphere 0.33 mm beyond a plate's reach, a fixed 0.4 mm skin. The sphere flies away from
-  // the plate at 1 m/s while the plate rises at 0.5 m/s; after 14 steps (0.42 mm together) only
-  // the plate's candidates are searched again: the sphere has moved 0.28 mm of its skin, the gap
-  // is 0.47 mm, more than the skin. Then the sphere turns back. It returns through its list's
-  // reference position, so its displacement from there first shrinks, and the criterion next
-  // fires after 22.7 steps, when the two have closed 0.68 mm: a search from where the sphere
-  // was, reaching only the skin, misses the contact that starts 16 steps after it.
+TEST(RebuildCriterion, AToolOnlySearchStaysCompleteWhenTheParticleTurnsBack) {
+  // One sphere 0.33 mm above a plate's reach, a fixed 0.4 mm skin. The sphere flies up at 1 m/s
+  // and the plate rises after it at 0.5 m/s; after 14 steps (0.42 mm of displacement together)
+  // the plate's candidates alone are searched again (one sphere: its list never needs a
+  // rebuild), and the plate, 0.47 mm away by then, is no longer among them. Then the sphere
+  // turns back, through the list's reference position, and touches the plate 16 steps later.
+  // Measured from the list's reference, the sphere's displacement first shrinks, and that
+  // criterion would search again only after 22.7 steps, too late. The candidates keep their own
+  // reference positions, where they were searched, so it fires after 14, 0.05 mm from contact.
   const double r = 1e-3, v_sphere = 1.0, v_plate = 0.5, dt = 2e-5;
   MaterialTable table({test::soil(), test::steel()});
   Interaction dry;
