@@ -108,11 +108,12 @@ TEST(SeederModel, MjcfDrivesThePunchAlongTheLayoutAndHoldsTheJawShut) {
 /// Largest jaw angle (rad) over the pass, in the air (no soil), at this pre-tension: the plate
 /// jaw, or with `halves` the duckbill half of that punch.
 double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullptr,
-                         JawSide side = JawSide::trailing) {
+                         JawSide side = JawSide::trailing, double hinge_depth = 0.0) {
   SeederParams p;
   p.jaw.pretension = pretension;
   if (halves) p.jaw.model = JawModel::half;
   p.jaw.side = side;
+  p.jaw.hinge_depth = hinge_depth;
   const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
   MujocoMechanism mbd = driven_seeder(p, l, "seeder_air.xml", halves ? &halves->inertia : nullptr);
   const int jaw = mbd.joint("jaw0_hinge");
@@ -126,14 +127,15 @@ double widest_in_the_air(double pretension, const DuckbillHalves* halves = nullp
 
 /// The pre-tension (N m, to 1e-4) from which the jaw stays within the metrics' 1 deg over the
 /// pass in the air, by bisection.
-double air_bound(const DuckbillHalves* halves = nullptr, JawSide side = JawSide::trailing) {
+double air_bound(const DuckbillHalves* halves = nullptr, JawSide side = JawSide::trailing,
+                 double hinge_depth = 0.0) {
   const double open = 1.0 * kPi / 180.0;
   double shut_at = 0.03, opens_at = 0.0;
-  EXPECT_LT(widest_in_the_air(shut_at, halves, side), open);
-  if (widest_in_the_air(opens_at, halves, side) < open) return 0.0;  // shut without a spring
+  EXPECT_LT(widest_in_the_air(shut_at, halves, side, hinge_depth), open);
+  if (widest_in_the_air(opens_at, halves, side, hinge_depth) < open) return 0.0;  // no spring
   while (shut_at - opens_at > 1e-4) {
     const double mid = 0.5 * (shut_at + opens_at);
-    (widest_in_the_air(mid, halves, side) < open ? shut_at : opens_at) = mid;
+    (widest_in_the_air(mid, halves, side, hinge_depth) < open ? shut_at : opens_at) = mid;
   }
   return shut_at;
 }
@@ -226,24 +228,40 @@ TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension
     PunchKind kind;
     JawSide side;
     double bound;
+    double hinge_depth = 0.0;
   };
-  const Case cases[] = {
-      {PunchKind::square, JawSide::trailing, 0.0026}, {PunchKind::cone, JawSide::trailing, 0.0018},
-      {PunchKind::bionic, JawSide::trailing, 0.0},    {PunchKind::square, JawSide::leading, 0.0},
-      {PunchKind::cone, JawSide::leading, 0.0},       {PunchKind::bionic, JawSide::leading, 0.0}};
+  const Case cases[] = {{PunchKind::square, JawSide::trailing, 0.0026},
+                        {PunchKind::cone, JawSide::trailing, 0.0018},
+                        {PunchKind::bionic, JawSide::trailing, 0.0},
+                        {PunchKind::square, JawSide::leading, 0.0},
+                        {PunchKind::cone, JawSide::leading, 0.0},
+                        {PunchKind::bionic, JawSide::leading, 0.0},
+                        // The lower hinges of docs/results/holeform-duckbill.md.
+                        {PunchKind::square, JawSide::trailing, 0.0, 0.045},
+                        {PunchKind::cone, JawSide::trailing, 0.0, 0.045},
+                        {PunchKind::square, JawSide::leading, 0.0, 0.045},
+                        {PunchKind::cone, JawSide::leading, 0.0, 0.045},
+                        {PunchKind::bionic, JawSide::leading, 0.0, 0.045},
+                        {PunchKind::square, JawSide::leading, 0.0, 0.060},
+                        {PunchKind::cone, JawSide::leading, 0.0028, 0.060},
+                        {PunchKind::bionic, JawSide::leading, 0.0, 0.060}};
   for (const Case& c : cases) {
     SeederParams p;
     p.jaw.model = JawModel::half;
     p.jaw.side = c.side;
+    p.jaw.hinge_depth = c.hinge_depth;
     PunchSpec spec;
     spec.kind = c.kind;
     spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
     const DuckbillHalves d = split_duckbill(make_punch(spec), p);
-    const double shut_at = air_bound(&d, c.side);
+    const double shut_at = air_bound(&d, c.side, c.hinge_depth);
     const char* side = c.side == JawSide::leading ? "leading" : "trailing";
-    std::printf("[ measured ] %s %s half (%.1f g): shut in the air from %.4f N m\n",
-                punch_kind_name(c.kind), side, 1e3 * d.inertia.mass, shut_at);
-    EXPECT_NEAR(shut_at, c.bound, 0.0003) << punch_kind_name(c.kind) << " " << side;
+    std::printf(
+        "[ measured ] %s %s half (%.1f g), hinge %.0f mm down: shut in the air from "
+        "%.4f N m\n",
+        punch_kind_name(c.kind), side, 1e3 * d.inertia.mass, 1e3 * c.hinge_depth, shut_at);
+    EXPECT_NEAR(shut_at, c.bound, 0.0003)
+        << punch_kind_name(c.kind) << " " << side << " hinge " << c.hinge_depth;
   }
 }
 
