@@ -31,11 +31,11 @@ class CellGrid {
   std::span<const std::uint32_t> sorted() const { return sorted_; }
   /// The distinct cells adjacent to (and including) `cell`, periodic images folded.
   void neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
-  /// Calls visit(c) for the same cells in the same (ascending) order, without a list: the fast
-  /// path for grids with no periodic axis, where the stencil is a clipped 3 x 3 x 3 block.
-  /// Calls visit(first, last) for the same cells, in the same order, merged into runs of
-  /// consecutive cells: along x the three cells of a stencil row are consecutive, so a search
-  /// pays its per-cell overhead (two index loads, a loop set-up) nine times instead of 27.
+  /// Calls visit(first, last) for the same cells, in the same (ascending) order, merged into
+  /// runs of consecutive cells: along x the three cells of a stencil row are consecutive, so a
+  /// search pays its per-cell overhead (two index loads, a loop set-up) nine times instead of
+  /// 27. Without a periodic axis the stencil is a clipped 3 x 3 x 3 block, visited without a
+  /// list.
   template <class Visit>
   void for_each_neighbor_run(std::uint32_t cell, std::vector<std::uint32_t>& scratch,
                              Visit&& visit) const {
@@ -62,25 +62,13 @@ class CellGrid {
         visit(row + x0, row + x1);
       }
   }
+  /// Calls visit(c) for the same cells, one at a time.
   template <class Visit>
   void for_each_neighbor_cell(std::uint32_t cell, std::vector<std::uint32_t>& scratch,
                               Visit&& visit) const {
-    if (periodic_[0] || periodic_[1] || periodic_[2]) {
-      neighbor_cells(cell, scratch);
-      for (std::uint32_t c : scratch) visit(c);
-      return;
-    }
-    const auto nx = static_cast<std::uint32_t>(dims_[0]), ny = static_cast<std::uint32_t>(dims_[1]),
-               nz = static_cast<std::uint32_t>(dims_[2]);
-    const std::uint32_t cx = cell % nx, cy = (cell / nx) % ny, cz = cell / (nx * ny);
-    const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx ? cx + 1 : cx;
-    const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = cy + 1 < ny ? cy + 1 : cy;
-    const std::uint32_t z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < nz ? cz + 1 : cz;
-    for (std::uint32_t z = z0; z <= z1; ++z)
-      for (std::uint32_t y = y0; y <= y1; ++y) {
-        const std::uint32_t row = (z * ny + y) * nx;
-        for (std::uint32_t x = x0; x <= x1; ++x) visit(row + x);
-      }
+    for_each_neighbor_run(cell, scratch, [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t c = first; c <= last; ++c) visit(c);
+    });
   }
 
  private:

@@ -24,6 +24,17 @@ Interaction sticky() {
   return in;
 }
 
+/// Soil and steel, every pair dry (no cohesion).
+MaterialTable dry_soil_and_steel() {
+  MaterialTable table({test::soil(), test::steel()});
+  Interaction dry;
+  dry.restitution = 0.5;
+  dry.static_friction = 0.5;
+  for (int a = 0; a < 2; ++a)
+    for (int b = a; b < 2; ++b) table.set_interaction(a, b, dry);
+  return table;
+}
+
 std::unique_ptr<Simulation> gas(double speed, std::uint64_t seed) {
   Domain box;
   box.bounded = true;
@@ -136,12 +147,7 @@ TEST(RebuildCriterion, AToolOnlySearchStaysCompleteWhenTheParticleTurnsBack) {
   // criterion would search again only after 22.7 steps, too late. The candidates keep their own
   // reference positions, where they were searched, so it fires after 14, 0.05 mm from contact.
   const double r = 1e-3, v_sphere = 1.0, v_plate = 0.5, dt = 2e-5;
-  MaterialTable table({test::soil(), test::steel()});
-  Interaction dry;
-  dry.restitution = 0.5;
-  dry.static_friction = 0.5;
-  for (int a = 0; a < 2; ++a)
-    for (int b = a; b < 2; ++b) table.set_interaction(a, b, dry);
+  MaterialTable table = dry_soil_and_steel();
   SimulationSettings settings;
   settings.time_step = dt;
   settings.skin = 0.4e-3;
@@ -184,12 +190,7 @@ TEST(RebuildCriterion, TheCandidatesOfAStaticSlantedMeshAreExactlyTheTrianglesWi
   // on a lattice, inside, outside and across the wall (they only need to be listed, not to
   // move). With a short and a long fixed skin (the grid's cell follows the skin), each sphere's
   // candidates must be exactly the triangles within r + skin of it.
-  MaterialTable table({test::soil(), test::steel()});
-  Interaction dry;
-  dry.restitution = 0.5;
-  dry.static_friction = 0.5;
-  for (int a = 0; a < 2; ++a)
-    for (int b = a; b < 2; ++b) table.set_interaction(a, b, dry);
+  MaterialTable table = dry_soil_and_steel();
   const double r = 0.6e-3;
   for (const double skin : {0.3e-3, 1.1e-3}) {
     SimulationSettings settings;
