@@ -193,8 +193,7 @@ void Simulation::rebuild(bool tools_stale) {
   gravity_work_counted_ = 0.0;  // displacements count from the new reference positions
   // The tools' candidates are kept while they are complete (their own criterion, in step())
   // and every particle keeps its slot and its place: only a sort, a loss, an insertion or a
-  // periodic wrap makes them search again here. In a flow past a static tool (a funnel) they
-  // then last about two of the particle list's builds.
+  // periodic wrap makes them search again here.
   const bool keep_tool_candidates =
       !tools_stale && identity && !wrapped && mesh_contacts_.covers(n);
   if (!meshes_.empty() && !keep_tool_candidates) {
