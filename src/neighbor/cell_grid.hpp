@@ -20,7 +20,7 @@ class CellGrid {
   std::uint32_t cell_of(std::size_t particle) const { return cell_of_[particle]; }
   /// Particles of one cell, in ascending slot order.
   std::span<const std::uint32_t> particles_in(std::uint32_t cell) const {
-    return {sorted_.data() + cell_start_[cell], sorted_.data() + cell_start_[cell + 1]};
+    return particles_in(cell, cell);
   }
   /// Particles of the consecutive cells first .. last, in ascending cell order and, within a
   /// cell, ascending slot order.
