@@ -28,6 +28,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105329).
   add_compile_options(-Wno-restrict)
 endif()
+# Square roots never set errno: without this, each std::sqrt carries a test and a library call
+# for negative arguments, which keeps the contact law's batch loop out of vector registers
+# (src/contact/contact_batch.hpp). No code here reads errno after a math function.
+add_compile_options(-fno-math-errno)
+# No fused multiply-adds unless written: with them, GCC fuses a*b+c in some places and not in
+# others, differently in vector and scalar code and with and without -march=native. Without, the
+# batched contact law gives the scalar law's doubles exactly, and a native build the portable
+# build's results.
+add_compile_options(-ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
   if(CLOD_NATIVE)

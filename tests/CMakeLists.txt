@@ -13,6 +13,7 @@ endfunction()
 
 clod_test(contact_tests
   contact/normal_jkr_test.cpp
+  contact/contact_batch_test.cpp
   contact/contact_law_test.cpp
   contact/material_table_test.cpp
 )
@@ -41,6 +42,7 @@ clod_test(neighbor_tests
 )
 clod_test(solver_tests
   solver/determinism_test.cpp
+  solver/pair_batch_test.cpp
   solver/simulation_test.cpp
   solver/mesh_contact_test.cpp
   solver/run_checks_test.cpp

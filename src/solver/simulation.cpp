@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "contact/contact_batch.hpp"
 #include "contact/contact_law.hpp"
 #include "core/error.hpp"
 #include "geometry/closest_point.hpp"
@@ -280,19 +281,29 @@ void Simulation::compute_pair_forces(double history_dt) {
   // Blocks stay the unit of the results, so they do not depend on the thread count.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   const int run = static_cast<int>(std::max<std::size_t>(1, blocks / (8 * threads)));
+  if (pair_batches_.size() < threads) pair_batches_.resize(threads);
+    // Two passes per batch of rows: the pairs in reach are gathered into the thread's batch, the
+    // law runs over the whole batch (in vector registers where it covers the pairs' models), and
+    // the results are filed in list order (file_pair_batch): the same sums as one pair at a time.
 #pragma omp parallel for schedule(dynamic, run) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
+    PairBatch& batch = pair_batches_[static_cast<std::size_t>(omp_get_thread_num())];
     pair_shares_.begin_block(b);
     const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
     for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
-      // The sums over i's own row, in row order: the reduce starts from them, so the result is
-      // the same as summing the stored pair outputs there, without reading them again.
-      Vec3 row_force, row_torque;
-      double row_rolling = 0.0;
+      row_force_[i] = Vec3{};
+      row_torque_[i] = Vec3{};
+      row_rolling_[i] = 0.0;
       const Vec3 xi = p.position[i];
+      const Vec3 vi = p.velocity[i];
+      const Vec3 wi = p.angular_velocity[i];
+      const Vec3 axis_i = axes ? spin_axis_[i] : Vec3{};
       const double ri = p.radius[i];
+      const double mass_i = p.mass[i];
       const int mi = p.material[i];
-      for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
+      const std::size_t row_begin = neighbors_.row_begin(i), row_end = neighbors_.row_end(i);
+      batch.reserve_more(row_end - row_begin);
+      for (std::size_t k = row_begin; k < row_end; ++k) {
         const std::uint32_t j = neighbors_.partner(k);
         const PairParams& params = materials_.pair(mi, p.material[j]);
         const Vec3 d = domain_.minimum_image(xi - p.position[j]);
@@ -309,44 +320,129 @@ void Simulation::compute_pair_forces(double history_dt) {
           }
           continue;
         }
-        const double dist = std::sqrt(dist2);
-        ContactInput c;
-        c.overlap = touch - dist;
-        c.normal = d * (1.0 / dist);
-        c.r_eff = ri * rj / touch;
-        c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-        c.arm_i = ri - 0.5 * c.overlap;
-        c.arm_j = rj - 0.5 * c.overlap;
-        c.omega_i = p.angular_velocity[i];
-        c.omega_j = p.angular_velocity[j];
+        if (batch.size() > 0 && batch.params() != &params) file_pair_batch(batch, b, history_dt);
+        const std::size_t l = batch.add(params, k, static_cast<std::uint32_t>(i), j);
+        const Vec3 dv = vi - p.velocity[j];
+        const Vec3 wj = p.angular_velocity[j];
+        const ContactHistory& h = history[k];
+        batch.set(kBatchDx, l, d.x);
+        batch.set(kBatchDy, l, d.y);
+        batch.set(kBatchDz, l, d.z);
+        batch.set(kBatchDist2, l, dist2);
+        batch.set(kBatchRi, l, ri);
+        batch.set(kBatchRj, l, rj);
+        batch.set(kBatchMi, l, mass_i);
+        batch.set(kBatchMj, l, p.mass[j]);
+        batch.set(kBatchDvx, l, dv.x);
+        batch.set(kBatchDvy, l, dv.y);
+        batch.set(kBatchDvz, l, dv.z);
+        batch.set(kBatchWix, l, wi.x);
+        batch.set(kBatchWiy, l, wi.y);
+        batch.set(kBatchWiz, l, wi.z);
+        batch.set(kBatchWjx, l, wj.x);
+        batch.set(kBatchWjy, l, wj.y);
+        batch.set(kBatchWjz, l, wj.z);
         if (axes) {
-          c.spin_axis_i = spin_axis_[i];
-          c.spin_axis_j = spin_axis_[j];
-          c.spin_axes_given = true;
+          const Vec3 axis_j = spin_axis_[j];
+          batch.set(kBatchAxisIx, l, axis_i.x);
+          batch.set(kBatchAxisIy, l, axis_i.y);
+          batch.set(kBatchAxisIz, l, axis_i.z);
+          batch.set(kBatchAxisJx, l, axis_j.x);
+          batch.set(kBatchAxisJy, l, axis_j.y);
+          batch.set(kBatchAxisJz, l, axis_j.z);
         }
-        c.v_rel = p.velocity[i] - p.velocity[j] -
-                  cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
-        if (params.rolling == RollingModel::kEpsd) {
-          const double ii = p.inertia[i] + p.mass[i] * ri * ri;
-          const double ij = p.inertia[j] + p.mass[j] * rj * rj;
-          c.rolling_inertia = ii * ij / (ii + ij);
-        }
-        const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
-        live[k] = out.active ? 1 : 0;
-        if (!out.active) {
-          pair_shares_.clear(neighbors_.incoming_slot(k));
-          continue;
-        }
-        pair_shares_.set(neighbors_.incoming_slot(k), b, {out.force, out.torque_j, out.rolling_j});
-        row_force += out.force;
-        row_torque += out.torque_i;
-        row_rolling += out.rolling_i;
+        batch.set(kBatchXix, l, h.tangential.x);
+        batch.set(kBatchXiy, l, h.tangential.y);
+        batch.set(kBatchXiz, l, h.tangential.z);
+        batch.set(kBatchRoot, l, h.jkr_root);
       }
-      row_force_[i] = row_force;
-      row_torque_[i] = row_torque;
-      row_rolling_[i] = row_rolling;
+      if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
     }
+    if (batch.size() > 0) file_pair_batch(batch, b, history_dt);
   }
+}
+
+// Runs the law over a batch and files each lane's result in the batch's (list) order: the pair's
+// history, its live flag, the partner's share, and the row sums, which therefore add the same
+// terms in the same order as one pair at a time. Lanes the batched law leaves (kBatchScalar) get
+// the scalar law here, from the same inputs.
+void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double history_dt) {
+  batch.evaluate(history_dt, settings_.batched_pair_law);
+  const Particles& p = particles_;
+  const PairParams& params = *batch.params();
+  std::vector<ContactHistory>& history = neighbors_.history();
+  const bool axes = edem_explicit_rolling_;
+  for (std::size_t l = 0; l < batch.size(); ++l) {
+    const std::size_t k = batch.pair(l);
+    const std::uint32_t i = batch.row(l), j = batch.partner(l);
+    const std::size_t slot = neighbors_.incoming_slot(k);
+    const BatchLaneState state = batch.state(l);
+    if (state == kBatchIdle) {
+      history[k] = ContactHistory{};
+      pair_live_[k] = 0;
+      pair_shares_.clear(slot);
+      continue;
+    }
+    Vec3 force, torque_i, torque_j;
+    double rolling_i = 0.0, rolling_j = 0.0;
+    if (state == kBatchActs) {
+      ContactHistory& h = history[k];
+      h.tangential = {batch.get(kBatchNewXix, l), batch.get(kBatchNewXiy, l),
+                      batch.get(kBatchNewXiz, l)};
+      h.bonded = 1.0;
+      h.jkr_root = batch.get(kBatchNewRoot, l);
+      // The scalar law also empties the rolling spring in the gap without gap friction; the
+      // models the batch covers never fill it, so it is empty already.
+      force = {batch.get(kBatchFx, l), batch.get(kBatchFy, l), batch.get(kBatchFz, l)};
+      torque_i = {batch.get(kBatchTix, l), batch.get(kBatchTiy, l), batch.get(kBatchTiz, l)};
+      torque_j = {batch.get(kBatchTjx, l), batch.get(kBatchTjy, l), batch.get(kBatchTjz, l)};
+      rolling_i = batch.get(kBatchRollingI, l);
+      rolling_j = batch.get(kBatchRollingJ, l);
+    } else {
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double touch = ri + rj;
+      const double dist = std::sqrt(batch.get(kBatchDist2, l));
+      const Vec3 d{batch.get(kBatchDx, l), batch.get(kBatchDy, l), batch.get(kBatchDz, l)};
+      ContactInput c;
+      c.overlap = touch - dist;
+      c.normal = d * (1.0 / dist);
+      c.r_eff = ri * rj / touch;
+      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      c.arm_i = ri - 0.5 * c.overlap;
+      c.arm_j = rj - 0.5 * c.overlap;
+      c.omega_i = p.angular_velocity[i];
+      c.omega_j = p.angular_velocity[j];
+      if (axes) {
+        c.spin_axis_i = spin_axis_[i];
+        c.spin_axis_j = spin_axis_[j];
+        c.spin_axes_given = true;
+      }
+      c.v_rel = p.velocity[i] - p.velocity[j] -
+                cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
+      if (params.rolling == RollingModel::kEpsd) {
+        const double ii = p.inertia[i] + p.mass[i] * ri * ri;
+        const double ij = p.inertia[j] + p.mass[j] * rj * rj;
+        c.rolling_inertia = ii * ij / (ii + ij);
+      }
+      const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
+      if (!out.active) {
+        pair_live_[k] = 0;
+        pair_shares_.clear(slot);
+        continue;
+      }
+      force = out.force;
+      torque_i = out.torque_i;
+      torque_j = out.torque_j;
+      rolling_i = out.rolling_i;
+      rolling_j = out.rolling_j;
+    }
+    pair_live_[k] = 1;
+    pair_shares_.set(slot, block, {force, torque_j, rolling_j});
+    row_force_[i] += force;
+    row_torque_[i] += torque_i;
+    row_rolling_[i] += rolling_i;
+  }
+  batch.clear();
 }
 
 // Per particle, in a fixed order: the pairs it heads, the pairs it is partner of, then the

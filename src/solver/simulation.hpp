@@ -18,6 +18,7 @@
 #include "particles/factory.hpp"
 #include "particles/particles.hpp"
 #include "solver/mesh_contacts.hpp"
+#include "solver/pair_batch.hpp"
 #include "solver/pair_shares.hpp"
 #include "solver/phase_timers.hpp"
 #include "solver/simulation_settings.hpp"
@@ -160,6 +161,8 @@ class Simulation {
   void compute_forces(double history_dt, bool kick);
   void compute_pair_forces(double history_dt);
   void reduce_forces(double history_dt, bool kick);
+  /// The law over one thread's batch of pairs in reach, and their results filed in list order.
+  void file_pair_batch(PairBatch& batch, std::size_t block, double history_dt);
   /// Marks, per particle, the walls it can reach before the next rebuild (from the reference
   /// positions), and empties the history of any other: the reduce then reads only those.
   void find_wall_candidates();
@@ -202,6 +205,7 @@ class Simulation {
   std::vector<std::uint8_t> pair_live_;
   std::vector<Vec3> row_force_, row_torque_;  // per particle: the sums over its own row
   std::vector<double> row_rolling_;           // dry rolling resistance (N m), likewise
+  std::vector<PairBatch> pair_batches_;       // per thread: the pair loop's batch
   std::vector<Vec3> spin_axis_;               // omega/|omega| per particle, for the edem torque
   bool edem_explicit_rolling_ = false;        // some pair has it: spin_axis_ is kept
   double cohesive_gap_bound_ = 0.0;           // largest JKR range of any pair (m)

@@ -23,6 +23,10 @@ struct SimulationSettings {
   /// relax_speed / radius, so that deep initial overlaps come apart slowly. 0 = no relaxation.
   double relax_time = 0.0;
   double relax_speed = 0.0;
+  /// The pair loop runs the contact law over batches of pairs, in vector registers where it
+  /// covers their models (src/contact/contact_batch.hpp). false: the scalar law, one pair at a
+  /// time, which gives the same doubles (tests/solver/pair_batch_test.cpp); kept as the reference.
+  bool batched_pair_law = true;
 };
 
 }  // namespace clod

@@ -25,13 +25,15 @@ inline Material steel() {
 inline std::unique_ptr<Simulation> make_simulation(std::vector<Material> materials,
                                                    const Interaction& interaction,
                                                    std::vector<PlaneWall> walls, double dt,
-                                                   Vec3 gravity = {}, Domain domain = {}) {
+                                                   Vec3 gravity = {}, Domain domain = {},
+                                                   bool batched_pair_law = true) {
   MaterialTable table(materials);
   for (int a = 0; a < table.size(); ++a)
     for (int b = a; b < table.size(); ++b) table.set_interaction(a, b, interaction);
   SimulationSettings settings;
   settings.time_step = dt;
   settings.gravity = gravity;
+  settings.batched_pair_law = batched_pair_law;
   return std::make_unique<Simulation>(std::move(table), domain, std::move(walls), settings);
 }
 
