@@ -38,9 +38,9 @@ enum BatchLaneState : std::uint8_t {
 enum ContactBatchField : std::size_t {
   // In: the separation d = x_i - x_j (minimum image) and |d|^2; radii and masses.
   kBatchDx, kBatchDy, kBatchDz, kBatchDist2, kBatchRi, kBatchRj, kBatchMi, kBatchMj,
-  // In: v_i - v_j; omega_i, omega_j; the spin axes omega/|omega| (zero without spin).
+  // In: v_i - v_j; omega_i, omega_j.
   kBatchDvx, kBatchDvy, kBatchDvz, kBatchWix, kBatchWiy, kBatchWiz, kBatchWjx, kBatchWjy,
-  kBatchWjz, kBatchAxisIx, kBatchAxisIy, kBatchAxisIz, kBatchAxisJx, kBatchAxisJy, kBatchAxisJz,
+  kBatchWjz,
   // In: the contact's history (tangential spring, JKR root).
   kBatchXix, kBatchXiy, kBatchXiz, kBatchRoot,
   // Out: force on i, torques on i and j, dry rolling resistances; the new history.
@@ -79,12 +79,6 @@ inline void evaluate_contact_batch(const PairParams& params, double* data, std::
   const double* __restrict wjx = in(kBatchWjx);
   const double* __restrict wjy = in(kBatchWjy);
   const double* __restrict wjz = in(kBatchWjz);
-  const double* __restrict aix = in(kBatchAxisIx);
-  const double* __restrict aiy = in(kBatchAxisIy);
-  const double* __restrict aiz = in(kBatchAxisIz);
-  const double* __restrict ajx = in(kBatchAxisJx);
-  const double* __restrict ajy = in(kBatchAxisJy);
-  const double* __restrict ajz = in(kBatchAxisJz);
   const double* __restrict xix = in(kBatchXix);
   const double* __restrict xiy = in(kBatchXiy);
   const double* __restrict xiz = in(kBatchXiz);
@@ -217,8 +211,12 @@ inline void evaluate_contact_batch(const PairParams& params, double* data, std::
     const double resistance_j = p.rolling_friction * rolling_load * arm_j;
     // Selected rather than added as zero, which would turn a torque of -0 into +0.
     const bool explicit_rolling = explicit_rolling_model > 0.0;
-    const Vec3 rolled_i = torque_i_t + -resistance_i * Vec3{aix[l], aiy[l], aiz[l]};
-    const Vec3 rolled_j = torque_j_t + -resistance_j * Vec3{ajx[l], ajy[l], ajz[l]};
+    // The spin axes omega/|omega| (normalized_or_zero, as the scalar law takes them).
+    const double spin_i = norm(omega_i), spin_j = norm(omega_j);
+    const Vec3 axis_i = pick(spin_i > 0.0, omega_i / spin_i, Vec3{});
+    const Vec3 axis_j = pick(spin_j > 0.0, omega_j / spin_j, Vec3{});
+    const Vec3 rolled_i = torque_i_t + -resistance_i * axis_i;
+    const Vec3 rolled_j = torque_j_t + -resistance_j * axis_j;
     const Vec3 torque_i = pick(friction_here, pick(explicit_rolling, rolled_i, torque_i_t), Vec3{});
     const Vec3 torque_j = pick(friction_here, pick(explicit_rolling, rolled_j, torque_j_t), Vec3{});
     const bool dry_rolling = (dry_rolling_model > 0.0) & friction_here;

@@ -25,12 +25,6 @@ struct ContactInput {
   double arm_j = 0.0;     ///< distance from j's centre to the contact point (m)
   Vec3 v_rel;             ///< velocity of i's surface relative to j's at the contact point (m/s)
   Vec3 omega_i, omega_j;  ///< angular velocities (rad/s)
-  /// omega_i/|omega_i| and omega_j/|omega_j| (zero without spin), which the `edem` rolling
-  /// torque acts along. The pair loop has them per particle and sets them once per particle
-  /// rather than twice per pair (a square root and a division each); otherwise the law computes
-  /// them from omega_i/_j.
-  Vec3 spin_axis_i, spin_axis_j;
-  bool spin_axes_given = false;
   double rolling_inertia = 0.0;  ///< I_r of the EPSD model (kg m^2)
 };
 
@@ -142,12 +136,10 @@ CLOD_HD_INLINE ContactOutput evaluate_contact(const PairParams& p, const Contact
           out.rolling_j = p.rolling_friction * rolling_load * c.arm_j;
           break;
         }
-        out.torque_i += constant_rolling_torque_about(
-            c.spin_axes_given ? c.spin_axis_i : normalized_or_zero(c.omega_i), p.rolling_friction,
-            rolling_load, c.arm_i);
-        out.torque_j += constant_rolling_torque_about(
-            c.spin_axes_given ? c.spin_axis_j : normalized_or_zero(c.omega_j), p.rolling_friction,
-            rolling_load, c.arm_j);
+        out.torque_i += constant_rolling_torque_about(normalized_or_zero(c.omega_i),
+                                                      p.rolling_friction, rolling_load, c.arm_i);
+        out.torque_j += constant_rolling_torque_about(normalized_or_zero(c.omega_j),
+                                                      p.rolling_friction, rolling_load, c.arm_j);
         break;
       case RollingModel::kConstantTorqueRelative: {
         const Vec3 torque = constant_rolling_torque(c.omega_i - c.omega_j, p.rolling_friction,

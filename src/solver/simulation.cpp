@@ -64,15 +64,6 @@ Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<Plane
                      " wall planes, Clod handles at most " + std::to_string(kMaxWallPlanes) +
                      "; describe the others as a mesh (a box is one mesh of 12 triangles)");
   }
-  // The materials are fixed from here on, so this holds for a restored run too.
-  for (int a = 0; a < materials_.size(); ++a) {
-    for (int b = 0; b < materials_.size(); ++b) {
-      const PairParams& q = materials_.pair(a, b);
-      if (q.rolling == RollingModel::kConstantTorqueEdem && !q.rolling_stick &&
-          q.rolling_friction > 0.0)
-        edem_explicit_rolling_ = true;
-    }
-  }
 }
 
 std::size_t Simulation::add_particle(const ParticleSpec& spec) {
@@ -263,16 +254,6 @@ void Simulation::compute_pair_forces(double history_dt) {
   std::vector<ContactHistory>& history = neighbors_.history();
   std::uint8_t* live = pair_live_.data();
   const double gap_bound = cohesive_gap_bound_;
-  row_force_.resize(n);
-  row_torque_.resize(n);
-  row_rolling_.resize(n);
-  // Only EDEM's explicit rolling torque acts along each particle's own spin axis.
-  const bool axes = edem_explicit_rolling_;
-  if (axes) {
-    spin_axis_.resize(n);
-#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-    for (std::size_t i = 0; i < n; ++i) spin_axis_[i] = normalized_or_zero(p.angular_velocity[i]);
-  }
   const std::size_t blocks = pair_shares_.blocks();
   // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
   // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
@@ -291,13 +272,14 @@ void Simulation::compute_pair_forces(double history_dt) {
     pair_shares_.begin_block(b);
     const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
     for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
-      row_force_[i] = Vec3{};
-      row_torque_[i] = Vec3{};
-      row_rolling_[i] = 0.0;
+      // The row sums go where the reduce finishes the particle's force (particles_.force and
+      // .torque, .rolling_resistance): no array of their own (56 B a particle).
+      particles_.force[i] = Vec3{};
+      particles_.torque[i] = Vec3{};
+      particles_.rolling_resistance[i] = 0.0;
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
       const Vec3 wi = p.angular_velocity[i];
-      const Vec3 axis_i = axes ? spin_axis_[i] : Vec3{};
       const double ri = p.radius[i];
       const double mass_i = p.mass[i];
       const int mi = p.material[i];
@@ -342,15 +324,6 @@ void Simulation::compute_pair_forces(double history_dt) {
         batch.set(kBatchWjx, l, wj.x);
         batch.set(kBatchWjy, l, wj.y);
         batch.set(kBatchWjz, l, wj.z);
-        if (axes) {
-          const Vec3 axis_j = spin_axis_[j];
-          batch.set(kBatchAxisIx, l, axis_i.x);
-          batch.set(kBatchAxisIy, l, axis_i.y);
-          batch.set(kBatchAxisIz, l, axis_i.z);
-          batch.set(kBatchAxisJx, l, axis_j.x);
-          batch.set(kBatchAxisJy, l, axis_j.y);
-          batch.set(kBatchAxisJz, l, axis_j.z);
-        }
         batch.set(kBatchXix, l, h.tangential.x);
         batch.set(kBatchXiy, l, h.tangential.y);
         batch.set(kBatchXiz, l, h.tangential.z);
@@ -371,7 +344,6 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
   const Particles& p = particles_;
   const PairParams& params = *batch.params();
   std::vector<ContactHistory>& history = neighbors_.history();
-  const bool axes = edem_explicit_rolling_;
   for (std::size_t l = 0; l < batch.size(); ++l) {
     const std::size_t k = batch.pair(l);
     const std::uint32_t i = batch.row(l), j = batch.partner(l);
@@ -412,11 +384,6 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
       c.arm_j = rj - 0.5 * c.overlap;
       c.omega_i = p.angular_velocity[i];
       c.omega_j = p.angular_velocity[j];
-      if (axes) {
-        c.spin_axis_i = spin_axis_[i];
-        c.spin_axis_j = spin_axis_[j];
-        c.spin_axes_given = true;
-      }
       c.v_rel = p.velocity[i] - p.velocity[j] -
                 cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
       if (params.rolling == RollingModel::kEpsd) {
@@ -438,9 +405,9 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
     }
     pair_live_[k] = 1;
     pair_shares_.set(slot, block, {force, torque_j, rolling_j});
-    row_force_[i] += force;
-    row_torque_[i] += torque_i;
-    row_rolling_[i] += rolling_i;
+    particles_.force[i] += force;
+    particles_.torque[i] += torque_i;
+    particles_.rolling_resistance[i] += rolling_i;
   }
   batch.clear();
 }
@@ -464,8 +431,8 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t end = std::min(n, (b + 1) * kWallBlock);
     for (std::size_t i = b * kWallBlock; i < end; ++i) {
-      Vec3 f = row_force_[i], t = row_torque_[i];
-      double rolling = row_rolling_[i];
+      Vec3 f = p.force[i], t = p.torque[i];  // the sums over i's own row (pair loop)
+      double rolling = p.rolling_resistance[i];
       for (std::size_t slot = neighbors_.incoming_begin(i); slot < neighbors_.incoming_end(i);
            ++slot) {
         const PairShares::Share* share = pair_shares_.find(slot);

@@ -203,12 +203,8 @@ class Simulation {
   // evaluation, or came into the list with a history). A pair out of range with 0 has nothing
   // to clear, so the pair loop rejects it without reading its 64-byte history.
   std::vector<std::uint8_t> pair_live_;
-  std::vector<Vec3> row_force_, row_torque_;  // per particle: the sums over its own row
-  std::vector<double> row_rolling_;           // dry rolling resistance (N m), likewise
-  std::vector<PairBatch> pair_batches_;       // per thread: the pair loop's batch
-  std::vector<Vec3> spin_axis_;               // omega/|omega| per particle, for the edem torque
-  bool edem_explicit_rolling_ = false;        // some pair has it: spin_axis_ is kept
-  double cohesive_gap_bound_ = 0.0;           // largest JKR range of any pair (m)
+  std::vector<PairBatch> pair_batches_;  // per thread: the pair loop's batch
+  double cohesive_gap_bound_ = 0.0;      // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).

@@ -52,9 +52,6 @@ ContactInput scalar_input(const Lane& lane) {
   c.arm_j = lane.rj - 0.5 * c.overlap;
   c.omega_i = lane.wi;
   c.omega_j = lane.wj;
-  c.spin_axis_i = normalized_or_zero(lane.wi);
-  c.spin_axis_j = normalized_or_zero(lane.wj);
-  c.spin_axes_given = true;
   c.v_rel = lane.dv - cross(c.arm_i * c.omega_i + c.arm_j * c.omega_j, c.normal);
   return c;
 }
@@ -107,7 +104,6 @@ void expect_batch_matches_scalar(const PairParams& p, unsigned seed) {
   const auto get = [&](ContactBatchField f, std::size_t l) { return data[f * capacity + l]; };
   for (std::size_t l = 0; l < lanes.size(); ++l) {
     const Lane& lane = lanes[l];
-    const Vec3 ai = normalized_or_zero(lane.wi), aj = normalized_or_zero(lane.wj);
     const double in[] = {lane.d.x,
                          lane.d.y,
                          lane.d.z,
@@ -125,12 +121,6 @@ void expect_batch_matches_scalar(const PairParams& p, unsigned seed) {
                          lane.wj.x,
                          lane.wj.y,
                          lane.wj.z,
-                         ai.x,
-                         ai.y,
-                         ai.z,
-                         aj.x,
-                         aj.y,
-                         aj.z,
                          lane.history.tangential.x,
                          lane.history.tangential.y,
                          lane.history.tangential.z,
