@@ -2,7 +2,8 @@
 # A/B of Clod binaries on the 200k bed that LIGGGHTS settled (run `BED=lig bash
 # bench/run_settle.sh init settle tile` first), as the harness runs Clod but with a shorter
 # window: 300 warm-up + 700 timed steps, THREADS threads (default 2). One line per binary, in the
-# order given; repeat a binary to see the run-to-run noise.
+# order given, with its peak resident memory (run.json); repeat a binary to see the run-to-run
+# noise.
 #   bash bench/ab_settle.sh build-native/clod bench/work/clod.frozen build-native/clod
 set -u
 BENCH="$(cd "$(dirname "$0")" && pwd)"
@@ -22,7 +23,8 @@ for bin in "$@"; do
   /usr/bin/python3 -c "
 import json, sys
 r = json.load(open('$out/run/run.json')); p = r['phase_seconds']
-print('%s  %.3e particle-steps/s  pair %.2f s  reduce %.2f s' % (sys.argv[1],
-      r['timing']['particle_steps_per_second'], p['pair_forces'], p['reduce']))" "$bin"
+print('%s  %.3e particle-steps/s  pair %.2f s  reduce %.2f s  peak %.1f MiB' % (sys.argv[1],
+      r['timing']['particle_steps_per_second'], p['pair_forces'], p['reduce'],
+      r['memory']['peak_rss_bytes'] / 2**20))" "$bin"
 done
 rm -rf "$out"
