@@ -140,27 +140,14 @@ inline void evaluate_contact_batch(const PairParams& params, double* data, std::
 
     // 1. JKR: up to two Halley steps from the previous root, as jkr_refine_sqrt_contact_radius
     //    takes them (a contact that moves takes two; the scalar law's third is left to it).
-    //    Bitwise & and |, not && and ||: no branches in the lanes.
+    //    Bitwise & and |, not && and ||, here and below: no branches in the lanes.
     const double jp = r_eff * jkr_root_coef, jq = r_eff * overlap;
-    const double s0 = root[l];
-    const double s0_2 = s0 * s0;
-    const double slope0 = 4.0 * s0_2 * s0 - jp;
-    const double f0 = s0_2 * s0_2 - jp * s0 - jq;
-    const double step0 = 2.0 * f0 * slope0 / (2.0 * slope0 * slope0 - 12.0 * f0 * s0_2);
-    const double s1 = s0 - step0;
-    const double size0 = std::fabs(step0);
-    const bool valid0 = (s0 > 0.0) & (slope0 > 0.0);
-    const bool settled0 = valid0 & (size0 <= 1e-5 * s1) & (6.0 * s0_2 * size0 <= 1e-4 * slope0);
-    const double s1_2 = s1 * s1;
-    const double slope1 = 4.0 * s1_2 * s1 - jp;
-    const double f1 = s1_2 * s1_2 - jp * s1 - jq;
-    const double step1 = 2.0 * f1 * slope1 / (2.0 * slope1 * slope1 - 12.0 * f1 * s1_2);
-    const double s2 = s1 - step1;
-    const double size1 = std::fabs(step1);
-    const bool settled1 =
-        valid0 & (slope1 > 0.0) & (size1 <= 1e-5 * s2) & (6.0 * s1_2 * size1 <= 1e-4 * slope1);
-    const bool settled = settled0 | settled1;
-    const double s = settled0 ? s1 : s2;
+    const JkrHalleyStep first = jkr_halley_step(root[l], jp, jq);
+    const JkrHalleyStep second = jkr_halley_step(first.root, jp, jq);
+    const bool valid = (root[l] > 0.0) & first.valid;
+    const bool settled0 = valid & first.settled;
+    const bool settled = settled0 | (valid & second.valid & second.settled);
+    const double s = settled0 ? first.root : second.root;
     const double contact_radius = s * s;
     const double repulsive =
         (4.0 / 3.0) * p.e_star * contact_radius * (overlap + jkr_root_coef * s);

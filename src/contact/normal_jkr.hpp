@@ -70,25 +70,42 @@ CLOD_HD double jkr_sqrt_contact_radius(double p, double q) {
   return s;
 }
 
+/// One Halley step for the root of f = s^4 - p s - q from s:
+///   h = 2 f f' / (2 f'^2 - f f''),   f' = 4 s^3 - p,  f'' = 12 s^2.
+/// The error it leaves is of order (K h)^2 h, K = f''/(2 f') = 6 s^2 / f' (cubic convergence),
+/// so the step has settled the root when K |h| <= 1e-4 and |h| <= 1e-5 s: an error below 1e-13 s.
+/// Valid only where f' > 0 (the stable branch). No branches: the batched law
+/// (contact_batch.hpp) takes its steps with it too, several contacts at once.
+struct JkrHalleyStep {
+  double root;   ///< s - h
+  bool valid;    ///< f'(s) > 0
+  bool settled;  ///< valid, and the error bound above holds
+};
+CLOD_HD JkrHalleyStep jkr_halley_step(double s, double p, double q) {
+  const double s2 = s * s;
+  const double slope = 4.0 * s2 * s - p;
+  const double f = s2 * s2 - p * s - q;
+  const double step = 2.0 * f * slope / (2.0 * slope * slope - 12.0 * f * s2);
+  const double root = s - step;
+  const double size = std::fabs(step);
+  const bool valid = slope > 0.0;
+  // Bitwise &, not &&: no branches.
+  const bool settled = valid & (size <= 1e-5 * root) & (6.0 * s2 * size <= 1e-4 * slope);
+  return {root, valid, settled};
+}
+
 /// The same root by Halley's method from a nearby start (the previous step's root): a few
-/// multiplications and one division instead of the closed form's cube root and square roots.
-/// Returns -1 when it does not converge in three steps or leaves the stable branch; the caller
-/// then uses the closed form. For f = s^4 - p s - q, a Halley step is
-///   h = 2 f f' / (2 f'^2 - f f''),   f' = 4 s^3 - p,  f'' = 12 s^2,
-/// and the error it leaves is of order (K h)^2 h, K = f''/(2 f') = 6 s^2 / f' (cubic
-/// convergence). It stops when K |h| <= 1e-4 and |h| <= 1e-5 s, an error below 1e-13 s: from the
-/// previous step's root that is nearly always after one step, where Newton's method (quadratic)
-/// needs two, each with its division.
+/// multiplications and one division a step instead of the closed form's cube root and square
+/// roots. Returns -1 when it does not settle in three steps or leaves the stable branch; the
+/// caller then uses the closed form. From the previous step's root one step settles a contact
+/// that barely moves and two one that moves, where Newton's method (quadratic) needs more, each
+/// with its division.
 CLOD_HD double jkr_refine_sqrt_contact_radius(double s, double p, double q) {
   for (int k = 0; k < 3; ++k) {
-    const double s2 = s * s;
-    const double slope = 4.0 * s2 * s - p;
-    if (!(slope > 0.0)) return -1.0;
-    const double f = s2 * s2 - p * s - q;
-    const double step = 2.0 * f * slope / (2.0 * slope * slope - 12.0 * f * s2);
-    s -= step;
-    const double size = std::fabs(step);
-    if (size <= 1e-5 * s && 6.0 * s2 * size <= 1e-4 * slope) return s;
+    const JkrHalleyStep step = jkr_halley_step(s, p, q);
+    if (!step.valid) return -1.0;
+    s = step.root;
+    if (step.settled) return s;
   }
   return -1.0;
 }
