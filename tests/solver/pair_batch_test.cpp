@@ -6,6 +6,7 @@
 
 #include <cstring>
 
+#include "solver/pair_batch.hpp"
 #include "support/falling_bed.hpp"
 
 namespace clod {
@@ -34,6 +35,34 @@ TEST(PairBatch, TheBatchedLawGivesTheScalarLawsRunBitForBit) {
   }
   ASSERT_EQ(states[0].size(), states[1].size());
   EXPECT_EQ(std::memcmp(states[0].data(), states[1].data(), states[0].size() * sizeof(double)), 0);
+}
+
+TEST(PairBatch, GrowingKeepsTheLanesAlreadyGathered) {
+  // A row longer than the batch's room (a large particle among small ones) grows it in the
+  // middle of a batch: every field of every lane gathered so far must survive the new layout.
+  PairBatch batch;
+  PairParams params;
+  const auto value = [](std::size_t field, std::size_t lane) {
+    return static_cast<double>(1000 * field + lane);
+  };
+  batch.reserve_more(10);
+  const std::size_t first = batch.capacity();
+  for (std::size_t l = 0; l < first; ++l) {
+    const std::size_t lane = batch.add(params, 7 * l, static_cast<std::uint32_t>(l), 3);
+    for (std::size_t f = 0; f < kBatchFieldCount; ++f)
+      batch.set(static_cast<ContactBatchField>(f), lane, value(f, l));
+  }
+  batch.reserve_more(first + 5);
+  ASSERT_GE(batch.capacity(), 2 * first + 5);
+  ASSERT_EQ(batch.size(), first);
+  for (std::size_t l = 0; l < first; ++l) {
+    EXPECT_EQ(batch.pair(l), 7 * l);
+    EXPECT_EQ(batch.row(l), l);
+    EXPECT_EQ(batch.partner(l), 3u);
+    for (std::size_t f = 0; f < kBatchFieldCount; ++f)
+      ASSERT_EQ(batch.get(static_cast<ContactBatchField>(f), l), value(f, l))
+          << "field " << f << ", lane " << l;
+  }
 }
 
 }  // namespace
