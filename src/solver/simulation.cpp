@@ -161,12 +161,20 @@ void Simulation::rebuild(bool tools_stale) {
   const bool identity = order.size() == n && std::is_sorted(order.begin(), order.end());
   if (!identity) {
     particles_.reorder(order);
-    std::vector<ContactHistory> history(order.size() * walls);
+    // The walls' history moves with its particles. Only contacts that touch carry any, so those
+    // are set aside and the array is refilled in place: a second dense array would be 64 B per
+    // particle and wall on top of the whole run (12 MiB for a floor under 200,000 particles),
+    // and so the run's peak memory.
+    std::vector<std::pair<std::size_t, ContactHistory>>& kept = wall_history_kept_;
+    kept.clear();
     for (std::size_t k = 0; k < order.size(); ++k) {
-      for (std::size_t w = 0; w < walls; ++w)
-        history[k * walls + w] = wall_history_[order[k] * walls + w];
+      for (std::size_t w = 0; w < walls; ++w) {
+        const ContactHistory& h = wall_history_[order[k] * walls + w];
+        if (!is_empty(h)) kept.emplace_back(k * walls + w, h);
+      }
     }
-    wall_history_.swap(history);
+    wall_history_.assign(order.size() * walls, ContactHistory{});
+    for (const auto& [slot, h] : kept) wall_history_[slot] = h;
   }
   // Particles inserted since the last build have no history in the old list.
   std::vector<std::size_t>& old_slot = rebuild_old_slot_;

@@ -196,7 +196,9 @@ class Simulation {
   std::vector<Vec3> reference_position_;      // positions at the last rebuild
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
-  std::vector<Vec3> wall_block_force_;        // [block * walls + wall], fixed-size particle blocks
+  // Scratch of rebuild(): the non-empty wall histories, [new slot * walls + wall] and the history.
+  std::vector<std::pair<std::size_t, ContactHistory>> wall_history_kept_;
+  std::vector<Vec3> wall_block_force_;  // [block * walls + wall], fixed-size particle blocks
   std::vector<std::uint64_t> wall_candidates_;  // per particle: bit w if wall w is within reach
   PairShares pair_shares_;                      // the j side's share of each acting pair
   // Per listed pair: 1 if its history or its share may be non-empty (it acted at its last
