@@ -270,10 +270,10 @@ void Simulation::compute_pair_forces(double history_dt) {
   // Blocks stay the unit of the results, so they do not depend on the thread count.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   const int run = static_cast<int>(std::max<std::size_t>(1, blocks / (8 * threads)));
+  // Three passes per batch of rows: the pairs in reach are gathered into the thread's batch, the
+  // law runs over the whole batch (in vector registers where it covers the pairs' models), and
+  // the results are filed in list order (file_pair_batch): the same sums as one pair at a time.
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
-    // Two passes per batch of rows: the pairs in reach are gathered into the thread's batch, the
-    // law runs over the whole batch (in vector registers where it covers the pairs' models), and
-    // the results are filed in list order (file_pair_batch): the same sums as one pair at a time.
 #pragma omp parallel for schedule(dynamic, run) if (n > kParallelMinimum)
   for (std::size_t b = 0; b < blocks; ++b) {
     PairBatch& batch = pair_batches_[static_cast<std::size_t>(omp_get_thread_num())];
