@@ -312,13 +312,15 @@ void Simulation::compute_pair_forces(double history_dt) {
         }
         if (batch.size() > 0 && batch.params() != &params) file_pair_batch(batch, b, history_dt);
         const std::size_t l = batch.add(params, k, static_cast<std::uint32_t>(i), j);
-        const Vec3 dv = vi - p.velocity[j];
-        const Vec3 wj = p.angular_velocity[j];
-        const ContactHistory& h = history[k];
         batch.set(kBatchDx, l, d.x);
         batch.set(kBatchDy, l, d.y);
         batch.set(kBatchDz, l, d.z);
         batch.set(kBatchDist2, l, dist2);
+        // The scalar law, for the models the batch does not cover, needs only the separation.
+        if (!batch_law_covers(params)) continue;
+        const Vec3 dv = vi - p.velocity[j];
+        const Vec3 wj = p.angular_velocity[j];
+        const ContactHistory& h = history[k];
         batch.set(kBatchRi, l, ri);
         batch.set(kBatchRj, l, rj);
         batch.set(kBatchMi, l, mass_i);
