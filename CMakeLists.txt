@@ -37,6 +37,11 @@ add_compile_options(-fno-math-errno)
 # batched contact law gives the scalar law's doubles exactly, and a native build the portable
 # build's results.
 add_compile_options(-ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # `omp simd` asks for vector code; it is a speed request, not a correctness one. Clang at -O1
+  # (the sanitizer and fuzz builds) declines it and, with -Werror, would stop the build.
+  add_compile_options(-Wno-pass-failed)
+endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
   if(CLOD_NATIVE)
