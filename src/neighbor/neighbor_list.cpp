@@ -1,6 +1,7 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace clod {
 
@@ -116,7 +117,7 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
         const std::size_t lo = std::min(oi, oj), hi = std::max(oi, oj);
         for (std::size_t q = kept_offsets_[lo]; q < kept_offsets_[lo + 1]; ++q) {
           if (kept_partner_[q] == hi) {
-            history_[k] = oi == lo ? kept_history_[q] : swapped(kept_history_[q]);
+            history_[k] = oi == lo ? kept(q) : swapped(kept(q));
             break;
           }
         }
@@ -129,23 +130,51 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   ++builds_;
 }
 
+namespace {
+
+// Whether an entry fits NeighborList::CompactHistory exactly (see there).
+bool fits_compact(const ContactHistory& h) {
+  return h.rolling.x == 0.0 && h.rolling.y == 0.0 && h.rolling.z == 0.0 &&
+         (h.bonded == 0.0 || h.bonded == 1.0) && !std::signbit(h.jkr_root);
+}
+
+}  // namespace
+
+ContactHistory NeighborList::kept(std::size_t q) const {
+  if (!kept_compact_) return kept_history_[q];
+  const CompactHistory& c = kept_compact_history_[q];
+  return {c.tangential, Vec3{}, std::signbit(c.signed_root) ? 1.0 : 0.0, std::fabs(c.signed_root)};
+}
+
 void NeighborList::keep_touched_history() {
   const std::size_t rows = offsets_.size() - 1;
   const std::size_t blocks = (rows + kRowBlock - 1) / kRowBlock;
   // Count per block, then fill each block's part: the table is the same whatever the threads.
   kept_block_start_.assign(blocks + 1, 0);
-#pragma omp parallel for schedule(static) if (rows > 2048)
+  int all_fit = 1;
+#pragma omp parallel for schedule(static) reduction(& : all_fit) if (rows > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
     std::size_t count = 0;
     const std::size_t end = offsets_[std::min(rows, (b + 1) * kRowBlock)];
-    for (std::size_t q = offsets_[b * kRowBlock]; q < end; ++q)
-      count += is_empty(history_[q]) ? 0 : 1;
+    for (std::size_t q = offsets_[b * kRowBlock]; q < end; ++q) {
+      if (is_empty(history_[q])) continue;
+      ++count;
+      all_fit &= fits_compact(history_[q]) ? 1 : 0;
+    }
     kept_block_start_[b + 1] = count;
   }
   for (std::size_t b = 0; b < blocks; ++b) kept_block_start_[b + 1] += kept_block_start_[b];
+  kept_compact_ = all_fit != 0;
   kept_offsets_.resize(rows + 1);
   regrow(kept_partner_, kept_block_start_[blocks]);
-  regrow(kept_history_, kept_block_start_[blocks]);
+  // Only one form holds entries; the other gives its storage back.
+  if (kept_compact_) {
+    std::vector<ContactHistory>().swap(kept_history_);
+    regrow(kept_compact_history_, kept_block_start_[blocks]);
+  } else {
+    std::vector<CompactHistory>().swap(kept_compact_history_);
+    regrow(kept_history_, kept_block_start_[blocks]);
+  }
   kept_offsets_[0] = 0;
 #pragma omp parallel for schedule(static) if (rows > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -153,9 +182,15 @@ void NeighborList::keep_touched_history() {
     const std::size_t end = std::min(rows, (b + 1) * kRowBlock);
     for (std::size_t i = b * kRowBlock; i < end; ++i) {
       for (std::size_t q = offsets_[i]; q < offsets_[i + 1]; ++q) {
-        if (is_empty(history_[q])) continue;
+        const ContactHistory& h = history_[q];
+        if (is_empty(h)) continue;
         kept_partner_[out] = partner_[q];
-        kept_history_[out] = history_[q];
+        if (kept_compact_) {
+          kept_compact_history_[out] = {h.tangential,
+                                        std::copysign(h.jkr_root, h.bonded != 0.0 ? -1.0 : 1.0)};
+        } else {
+          kept_history_[out] = h;
+        }
         ++out;
       }
       kept_offsets_[i + 1] = out;

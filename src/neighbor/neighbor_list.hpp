@@ -72,11 +72,23 @@ class NeighborList {
   std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse
   /// Copies the non-empty history entries of the current list into kept_* (by row).
   void keep_touched_history();
+  /// The kept history of entry q, as the pair (lo, hi) of old slots saw it.
+  ContactHistory kept(std::size_t q) const;
   std::vector<std::size_t> spare_offsets_;  // the next build's row offsets (capacity kept)
   // The previous list's non-empty history during a build, in CSR form by its rows.
   std::vector<std::size_t> kept_block_start_;
   std::vector<std::size_t> kept_offsets_;
   std::vector<std::uint32_t> kept_partner_;
+  // In one of two forms. The soil's models leave the rolling spring empty and the flag 0 or 1,
+  // and the JKR root is never negative, so the flag can ride in the root's sign bit: 32 B an
+  // entry instead of 64 (10 MiB at 200k, in the peak of every rebuild). Any entry that does not
+  // fit (an EPSD spring, a negative zero) makes the build keep them all whole.
+  struct CompactHistory {
+    Vec3 tangential;
+    double signed_root;  // jkr_root, negative (sign bit set) when bonded
+  };
+  bool kept_compact_ = true;
+  std::vector<CompactHistory> kept_compact_history_;
   std::vector<ContactHistory> kept_history_;
 };
 

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
 #include <numeric>
 #include <random>
 #include <set>
@@ -192,6 +195,74 @@ TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
   EXPECT_GT(carried, 100u);
   EXPECT_GT(empty, 200u);
 }
+
+// The rebuild keeps the touched histories in a 32-byte form when they fit it (no rolling spring,
+// the flag 0 or 1, no negative root) and whole otherwise; either way every field must come back
+// bit for bit. `odd` is what one entry gets that the compact form cannot hold.
+enum class OddEntry { kNone, kRollingSpring, kNegativeZeroRoot, kHalfFlag };
+
+class NeighborListKeptHistory : public ::testing::TestWithParam<OddEntry> {};
+
+TEST_P(NeighborListKeptHistory, EveryFieldSurvivesARebuildExactly) {
+  Domain d;
+  const Cloud c = random_cloud(400, {true, {0, 0, 0}, {0.01, 0.01, 0.01}, {}}, 23);
+  const std::size_t n = c.x.size();
+  NeighborList list;
+  list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, {});
+  std::vector<ContactHistory> written;
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    const double id = static_cast<double>(k);
+    ContactHistory h;
+    switch (k % 4) {
+      case 0:
+        h = {{1e-7 * id, -2e-7, 3e-9}, {}, 1.0, std::sqrt(1e-5 + 1e-9 * id)};
+        break;
+      case 1:
+        h = {{0, 0, 0}, {}, 1.0, 0.0};
+        break;  // bonded, zero root
+      case 2:
+        h = {{-3e-8, 0, 1e-7 * id}, {}, 0.0, 0.0};
+        break;  // a spring, not bonded
+      default:
+        h = {{0, 0, 0}, {}, 0.0, 0.01 + 1e-6 * id};
+        break;  // a root, not bonded
+    }
+    written.push_back(h);
+  }
+  ContactHistory& odd = written[written.size() / 2];
+  switch (GetParam()) {
+    case OddEntry::kNone:
+      break;
+    case OddEntry::kRollingSpring:
+      odd.rolling = {1e-9, -2e-9, 3e-9};
+      break;
+    case OddEntry::kNegativeZeroRoot:
+      odd = {{1e-7, 0, 0}, {}, 0.0, -0.0};
+      break;
+    case OddEntry::kHalfFlag:
+      odd.bonded = 0.5;
+      break;
+  }
+  std::copy(written.begin(), written.end(), list.history().begin());
+  std::vector<std::size_t> same_slot(n);
+  for (std::size_t s = 0; s < n; ++s) same_slot[s] = s;
+  list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, same_slot);
+  ASSERT_EQ(list.pair_count(), written.size());
+  for (std::size_t k = 0; k < written.size(); ++k)
+    ASSERT_EQ(std::memcmp(&list.history()[k], &written[k], sizeof(ContactHistory)), 0)
+        << "pair " << k;
+}
+
+std::string odd_entry_name(const ::testing::TestParamInfo<OddEntry>& param) {
+  constexpr std::array<const char*, 4> kNames{"Compact", "RollingSpring", "NegativeZeroRoot",
+                                              "HalfFlag"};
+  return kNames[static_cast<std::size_t>(param.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, NeighborListKeptHistory,
+                         ::testing::Values(OddEntry::kNone, OddEntry::kRollingSpring,
+                                           OddEntry::kNegativeZeroRoot, OddEntry::kHalfFlag),
+                         odd_entry_name);
 
 }  // namespace
 }  // namespace clod
