@@ -20,6 +20,8 @@ namespace {
 // Wall forces are summed per block of this many particles, then over blocks in order: the sum
 // is the same whatever the thread count.
 constexpr std::size_t kWallBlock = 1024;
+// The pair loop prefetches the partner of the pair this many ahead in the list.
+constexpr std::size_t kPrefetchPairs = 16;
 // Below this many particles a parallel region costs more than it saves.
 constexpr std::size_t kParallelMinimum = 2048;
 // Each particle marks the walls within its reach in one 64-bit word.
@@ -263,6 +265,7 @@ void Simulation::compute_pair_forces(double history_dt) {
   std::uint8_t* live = pair_live_.data();
   const double gap_bound = cohesive_gap_bound_;
   const std::size_t blocks = pair_shares_.blocks();
+  const std::size_t pair_count = neighbors_.pair_count();
   // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
   // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
   // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
@@ -294,6 +297,14 @@ void Simulation::compute_pair_forces(double history_dt) {
       const std::size_t row_begin = neighbors_.row_begin(i), row_end = neighbors_.row_end(i);
       batch.reserve_more(row_end - row_begin);
       for (std::size_t k = row_begin; k < row_end; ++k) {
+        // The partners' data is read through an index, which the hardware cannot foresee: ask
+        // for a later pair's position and velocities now, so that they have arrived by then.
+        if (k + kPrefetchPairs < pair_count) {
+          const std::uint32_t ahead = neighbors_.partner(k + kPrefetchPairs);
+          __builtin_prefetch(&p.position[ahead]);
+          __builtin_prefetch(&p.velocity[ahead]);
+          __builtin_prefetch(&p.angular_velocity[ahead]);
+        }
         const std::uint32_t j = neighbors_.partner(k);
         const PairParams& params = materials_.pair(mi, p.material[j]);
         const Vec3 d = domain_.minimum_image(xi - p.position[j]);
