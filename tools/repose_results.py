@@ -86,7 +86,38 @@ def table(reading, piles):
         in36 = f"{fmt(means36[0])}° in 36" if means36 else "36 directions refused by the protractor"
         lines.append(f"One pile: {fmt(means4[0])}° in 4 directions, {in36}.")
     lines.append("")
+    lines += scatter(piles)
     return lines
+
+
+# The study's 30-run design (Table 7; the study calls it Box-Behnken, its rows are a central
+# composite design): 2^4 factorial runs, 8 axial runs at alpha = 2, 6 centre points. A linear coefficient's standard error is sigma / sqrt(sum of its coded x^2).
+CCD_SUM_X2 = 16 * 1.0 + 2 * 2.0 ** 2
+
+
+def scatter(piles):
+    """How much one pile's measured angle scatters, from five piles or more (issue 9, item 5)."""
+    full = [r for r in piles if "mean_angle" in r["directions36"]]
+    if len(full) < 5:
+        return []
+    between4 = statistics.stdev([r["directions4"]["mean_angle"] for r in full])
+    between36 = statistics.stdev([r["directions36"]["mean_angle"] for r in full])
+    within = statistics.mean([statistics.stdev(r["directions36"]["angles"]) for r in full])
+    # The part of the 36-direction spread that the directions' own scatter does not explain, if
+    # the directions were independent (they are not quite: neighbours share particles).
+    pile = math.sqrt(max(0.0, between36 ** 2 - within ** 2 / 36))
+    return [
+        f"**Scatter** ({len(full)} piles, different seeds): the sd between piles is "
+        f"{fmt(between4)}° for the mean of 4 directions and {fmt(between36)}° for the mean of 36. "
+        f"Within a pile one direction scatters by {fmt(within)}° (mean sd over the 36), which "
+        f"alone would give {fmt(within / 2)}° and {fmt(within / 6)}° for means of 4 and 36 "
+        f"independent directions; what is left for the piles themselves is about {fmt(pile)}°. "
+        f"In the study's 30-run central composite design (Table 7) a linear coefficient would "
+        f"carry a standard error of {fmt(between4 / math.sqrt(CCD_SUM_X2))}° with one pile per "
+        f"run measured in 4 directions, {fmt(between36 / math.sqrt(CCD_SUM_X2))}° in 36 "
+        f"(Eq. 9: X7's coded coefficient 3.65°, X3's 0.84°).",
+        "",
+    ]
 
 
 def main():
