@@ -140,10 +140,16 @@ bool fits_compact(const ContactHistory& h) {
 
 }  // namespace
 
+NeighborList::CompactHistory NeighborList::CompactHistory::pack(const ContactHistory& h) {
+  return {h.tangential, std::copysign(h.jkr_root, h.bonded != 0.0 ? -1.0 : 1.0)};
+}
+
+ContactHistory NeighborList::CompactHistory::unpack() const {
+  return {tangential, Vec3{}, std::signbit(signed_root) ? 1.0 : 0.0, std::fabs(signed_root)};
+}
+
 ContactHistory NeighborList::kept(std::size_t q) const {
-  if (!kept_compact_) return kept_history_[q];
-  const CompactHistory& c = kept_compact_history_[q];
-  return {c.tangential, Vec3{}, std::signbit(c.signed_root) ? 1.0 : 0.0, std::fabs(c.signed_root)};
+  return kept_compact_ ? kept_compact_history_[q].unpack() : kept_history_[q];
 }
 
 void NeighborList::keep_touched_history() {
@@ -186,8 +192,7 @@ void NeighborList::keep_touched_history() {
         if (is_empty(h)) continue;
         kept_partner_[out] = partner_[q];
         if (kept_compact_) {
-          kept_compact_history_[out] = {h.tangential,
-                                        std::copysign(h.jkr_root, h.bonded != 0.0 ? -1.0 : 1.0)};
+          kept_compact_history_[out] = CompactHistory::pack(h);
         } else {
           kept_history_[out] = h;
         }

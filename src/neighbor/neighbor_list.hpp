@@ -86,6 +86,9 @@ class NeighborList {
   struct CompactHistory {
     Vec3 tangential;
     double signed_root;  // jkr_root, negative (sign bit set) when bonded
+
+    static CompactHistory pack(const ContactHistory& h);  // h must fit (fits_compact)
+    ContactHistory unpack() const;
   };
   bool kept_compact_ = true;
   std::vector<CompactHistory> kept_compact_history_;
