@@ -481,8 +481,10 @@ def pass_setup(folder, metrics, device, before):
     # seeder.jaw.model: half writes the punch's two halves beside the pass scene.
     s["jaw_model"] = "plate"
     if os.path.exists(os.path.join(folder, device, "jaw.stl")):
-        # The leading (−x) half opens about +y, the trailing one about −y (seeder_mjcf).
-        s["jaw_model"] = "leading half" if hinge.get("axis").split()[1] == "1" else "trailing half"
+        # The leading (−x) half opens about +y, the trailing one about −y, the lateral (+y) one
+        # about +x (seeder_mjcf).
+        s["jaw_model"] = {"0 1 0": "leading half", "1 0 0": "lateral half"}.get(
+            " ".join(hinge.get("axis").split()), "trailing half")
     run = os.path.join(folder, device, "run.json")
     if os.path.exists(run):
         with open(run) as f:
@@ -751,6 +753,8 @@ def caveats(folder, metrics, devices, setups):
                                   "(the study's duckbill)",
                  "leading half": "the punch's own −x (leading) half, hinged to the fixed half at the root "
                                  "(the study's duckbill)",
+                 "lateral half": "the punch's own +y half, cut across the travel and hinged to the fixed half "
+                                 "on an axis along the travel (the study's duckbill, opening sideways)",
                  "plate": "a plate with a heel hinged beside the punch (our design, not the study's)"}
     lines.append(
         "- **Seeder and jaw are assumptions.** The jaw was "

@@ -17,11 +17,13 @@ DuckbillHalves split_duckbill(const TriangleMesh& punch, const SeederParams& see
   }
   MeshSplit halves;
   try {
-    halves = split_mesh(punch, {j.split, 0, 0}, {1, 0, 0});
+    halves = j.side == JawSide::lateral ? split_mesh(punch, {0, j.split, 0}, {0, 1, 0})
+                                        : split_mesh(punch, {j.split, 0, 0}, {1, 0, 0});
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("seeder.jaw.split = " + std::to_string(j.split) +
                                 " m: the cut cannot make the punch's two halves (" + e.what() +
-                                "); choose a split inside the punch's width");
+                                "); choose a split inside the punch's " +
+                                (j.side == JawSide::lateral ? "thickness" : "width"));
   }
   const bool leading = j.side == JawSide::leading;
   MeshPart& fixed = leading ? halves.above : halves.below;

@@ -143,7 +143,10 @@ MountPlacement punch_mount(const SeederParams& p, const SeederLayout& l, int k) 
 }
 
 Vec3 jaw_hinge_in_punch(const SeederParams& p) {
-  if (p.jaw.model == JawModel::half) return {p.jaw.split, 0, -p.jaw.hinge_depth};
+  if (p.jaw.model == JawModel::half) {
+    if (p.jaw.side == JawSide::lateral) return {0, p.jaw.split, -p.jaw.hinge_depth};
+    return {p.jaw.split, 0, -p.jaw.hinge_depth};
+  }
   return {0.5 * p.punch_width + p.jaw.clearance, 0, 0};
 }
 
@@ -220,10 +223,13 @@ std::string seeder_mjcf(const SeederParams& p, const SeederLayout& l,
     x += "        <body name=\"" + n + "\" pos=\"" + vec(hinge) + "\" quat=\"" +
          quat_y(a + mount_angle(p)) + "\">\n";
     // Opening turns the jaw's tip away from the punch: towards +x for the plate and the trailing
-    // half (about −y), towards −x for the leading half (about +y).
-    const bool leading = j.model == JawModel::half && j.side == JawSide::leading;
-    x += "          <joint name=\"" + n + "_hinge\" type=\"hinge\" axis=\"" +
-         (leading ? "0 1 0" : "0 -1 0") + "\" stiffness=\"" + num(j.stiffness) + "\" springref=\"" +
+    // half (about −y), towards −x for the leading half (about +y), towards +y for the lateral
+    // half (about +x: the tip lies below the hinge, at −z).
+    const char* axis = "0 -1 0";
+    if (j.model == JawModel::half && j.side == JawSide::leading) axis = "0 1 0";
+    if (j.model == JawModel::half && j.side == JawSide::lateral) axis = "1 0 0";
+    x += "          <joint name=\"" + n + "_hinge\" type=\"hinge\" axis=\"" + axis +
+         "\" stiffness=\"" + num(j.stiffness) + "\" springref=\"" +
          num(-j.pretension / j.stiffness) + "\" damping=\"" + num(j.damping) +
          "\" limited=\"true\" range=\"0 " + num(j.opening_limit) + "\" solreflimit=\"" +
          num(std::max(5e-4, 4.0 * p.mbd_time_step)) + " 1\"/>\n";

@@ -24,14 +24,22 @@ namespace clod {
 ///   duckbill half), cut off at the plane x = split and hinged to the fixed half at the root
 ///   (or its −x half: side).
 enum class JawModel { plate, half };
-/// Which half of the punch is the jaw (model half): the trailing +x half, or the leading −x half
-/// that carries the soil-contact face (the bionic's claw contour). It opens away from the other.
-enum class JawSide { trailing, leading };
+/// Which half of the punch is the jaw (model half), and so where the punch is cut:
+/// - trailing: the +x half, cut by the plane x = split, hinged on an axis along y: the jaw
+///   opens backwards, in the wheel's plane;
+/// - leading: the −x half of the same cut, which carries the soil-contact face (the bionic's
+///   claw contour); it opens forwards;
+/// - lateral: the +y half, cut by the plane y = split (across the travel, so that each half
+///   keeps the whole claw contour), hinged on an axis along x: the jaw opens sideways. The
+///   punches are symmetric in y, so the −y half would do the same.
+enum class JawSide { trailing, leading, lateral };
 
 struct JawParams {
   JawModel model = JawModel::plate;
   JawSide side = JawSide::trailing;  ///< half: which half moves
-  double split = 0.0;                ///< half: x of the cut through the punch, punch frame (m)
+  /// half: where the cut goes through the punch, punch frame (m): its x (trailing, leading) or
+  /// its y (lateral)
+  double split = 0.0;
   /// half: how far below the root the hinge lies on the cut, along the punch axis (m); 0 = at
   /// the root. Soil on the jaw's outer face above a lower hinge turns it open.
   double hinge_depth = 0.0;

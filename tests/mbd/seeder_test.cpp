@@ -217,6 +217,85 @@ TEST(SeederModel, ALowerHingeMovesTheJawFrameAndItsMountDownTheCut) {
   }
 }
 
+TEST(SeederModel, TheLateralHalfIsCutAcrossTheTravelAndHingedAlongIt) {
+  // seeder.jaw.side: lateral cuts the punch by the plane y = split, so each half keeps the whole
+  // of the bionic's claw contour (its x extent at every depth), and hinges the +y half on an
+  // axis along x at (0, split, -hinge_depth), opening towards +y. The punches are symmetric in
+  // y, so a cut on the axis halves the volume exactly.
+  SeederParams p;
+  p.jaw.model = JawModel::half;
+  p.jaw.side = JawSide::lateral;
+  for (PunchKind kind : {PunchKind::square, PunchKind::cone, PunchKind::bionic}) {
+    PunchSpec spec;
+    spec.kind = kind;
+    spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
+    const TriangleMesh punch = make_punch(spec);
+    const DuckbillHalves d = split_duckbill(punch, p);
+    const Aabb whole = bounding_box(punch), jaw = bounding_box(d.jaw),
+               fixed = bounding_box(d.fixed);
+    EXPECT_NEAR(jaw.min.y, 0.0, 1e-12) << punch_kind_name(kind);
+    EXPECT_NEAR(jaw.max.y, whole.max.y, 1e-12) << punch_kind_name(kind);
+    EXPECT_NEAR(fixed.max.y, 0.0, 1e-12) << punch_kind_name(kind);
+    EXPECT_NEAR(jaw.min.x, whole.min.x, 1e-12) << punch_kind_name(kind) << ": the whole contour";
+    EXPECT_NEAR(jaw.max.x, whole.max.x, 1e-12) << punch_kind_name(kind);
+    EXPECT_NEAR(signed_volume(d.jaw), 0.5 * signed_volume(punch), 1e-9 * signed_volume(punch))
+        << punch_kind_name(kind);
+    EXPECT_GT(d.inertia.centre.y, 0.0) << punch_kind_name(kind);
+  }
+  p.jaw.split = 0.002;
+  p.jaw.hinge_depth = 0.030;
+  EXPECT_LT(norm(jaw_hinge_in_punch(p) - Vec3{0, 0.002, -0.030}), 1e-15);
+  const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
+  EXPECT_NE(seeder_mjcf(p, l).find("type=\"hinge\" axis=\"1 0 0\""), std::string::npos);
+  // A cut beyond the punch's 30 mm thickness leaves no second half, and the error says so.
+  p.jaw.split = 0.02;
+  try {
+    PunchSpec spec;
+    spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
+    split_duckbill(make_punch(spec), p);
+    ADD_FAILURE() << "a lateral cut at y = 20 mm was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("thickness"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SeederModel, ALateralHalfOpensSidewaysUnderAnUpwardPushOnItsBottom) {
+  // The soil that opens a lateral half pushes up on its lower faces, beside the hinge axis. In
+  // the MJCF model a steady upward force on the jaw, at the bottom of the stroke, must turn it
+  // open (positive angle) with its tip towards +y; a hinge axis of the other sign would press it
+  // on its stop instead.
+  SeederParams p;
+  p.jaw.model = JawModel::half;
+  p.jaw.side = JawSide::lateral;
+  p.jaw.pretension = 0.0;
+  PunchSpec spec;
+  spec.kind = PunchKind::square;
+  spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
+  const DuckbillHalves d = split_duckbill(make_punch(spec), p);
+  const SeederLayout l = layout_seeder(p, 0.05, {0.12, 0.04, 0.05});
+  MujocoMechanism mbd = driven_seeder(p, l, "seeder_lateral.xml", &d.inertia);
+  const int jaw_body = mbd.body("jaw0");
+  const int hinge = mbd.joint("jaw0_hinge");
+  const double bottom = p.bottom_time - l.start_time;
+  mbd.advance(bottom - 0.004);
+  const Pose before = mbd.body_pose(jaw_body);
+  // 20 N up at the half's centre of mass (7 mm beside the hinge line): about 0.14 N m.
+  mbd.set_body_wrench(jaw_body, {0, 0, 20.0}, {});
+  const double span = 0.004;
+  mbd.advance(span);
+  const double torque = mbd.applied_joint_force(hinge);
+  EXPECT_GT(torque, 0.1) << "what the metrics read as the soil's opening torque";
+  // From rest on its stop, the jaw turns by torque / inertia * span^2 / 2 (its weight, 4 % of
+  // the torque, and the spring's 0.02 N m/rad are left out of this estimate).
+  const double angle = mbd.joint_state(hinge).position;
+  EXPECT_NEAR(angle, 0.5 * torque / mbd.joint_inertia(hinge) * span * span, 0.1 * angle)
+      << "the push opens the jaw";
+  const Pose after = mbd.body_pose(jaw_body);
+  const Vec3 tip_local{0, 0, -0.05};
+  const Vec3 moved = rotate(after.orientation, tip_local) - rotate(before.orientation, tip_local);
+  EXPECT_GT(moved.y, 0.0) << "towards +y, away from the fixed half";
+}
+
 TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension) {
   // The duckbill half's centre lies below the hinge, so as the wheel turns the punch its weight
   // swings the jaw open on one side of the stroke: the air bound of docs/holeform.md's
@@ -244,7 +323,12 @@ TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension
                         {PunchKind::bionic, JawSide::leading, 0.0, 0.045},
                         {PunchKind::square, JawSide::leading, 0.0, 0.060},
                         {PunchKind::cone, JawSide::leading, 0.0028, 0.060},
-                        {PunchKind::bionic, JawSide::leading, 0.0, 0.060}};
+                        {PunchKind::bionic, JawSide::leading, 0.0, 0.060},
+                        // The halves of the cut across the travel: their centre lies beside the
+                        // hinge (+y), so weight and the wheel's turn press them shut.
+                        {PunchKind::square, JawSide::lateral, 0.0},
+                        {PunchKind::cone, JawSide::lateral, 0.0},
+                        {PunchKind::bionic, JawSide::lateral, 0.0}};
   for (const Case& c : cases) {
     SeederParams p;
     p.jaw.model = JawModel::half;
@@ -255,7 +339,9 @@ TEST(SeederModel, EachDuckbillHalfStaysShutInTheAirAboveItsOwnMeasuredPretension
     spec.size() = {p.punch_length, p.punch_width, p.punch_thickness};
     const DuckbillHalves d = split_duckbill(make_punch(spec), p);
     const double shut_at = air_bound(&d, c.side, c.hinge_depth);
-    const char* side = c.side == JawSide::leading ? "leading" : "trailing";
+    const char* side = c.side == JawSide::leading   ? "leading"
+                       : c.side == JawSide::lateral ? "lateral"
+                                                    : "trailing";
     std::printf(
         "[ measured ] %s %s half (%.1f g), hinge %.0f mm down: shut in the air from "
         "%.4f N m\n",
