@@ -5,7 +5,7 @@
 # one stopped (a seed whose record exists is not run again).
 #   tools/repose_at_optimum.sh [--reading steel0|plate014|steel014|lammps|rolllammps|gapoff|
 #                               lammps-plate014|netstick]
-#                              [--radius-scale S]
+#                              [--radius-scale S] [--point optimum|centre]
 #                              [--threads N] SEED...
 # steel0 (default): no cohesion on soil-steel (the study's JKR is between soil particles);
 # plate014: gamma = 0.14 J/m^2 on the soil-plate pair; steel014: on the plate and the funnel;
@@ -15,20 +15,29 @@
 # on the net JKR normal force |F| (rolling_load: net), integrated as dry friction that can hold
 # (rolling_stick on every soil pair), with the creep criterion of rest. --radius-scale S: particles S times larger, surface energy x S^2 (the
 # Bond-number rule of clod calibrate's scale.cohesion: bond), the same 200 g.
+# --point centre: the centre point of the study's response-surface design (Table 6, code 0:
+# X2 = 0.4, X3 = 0.20, X5 = 0.4, X7 = 0.20 J/m^2) instead of its optimum; records are named
+# READING-centre-seedN.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-reading=steel0 threads=2 seeds=() scale=1
+reading=steel0 threads=2 seeds=() scale=1 point=optimum
 while [ $# -gt 0 ]; do
   case "$1" in
     --reading) reading=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --radius-scale) scale=$2; shift 2 ;;
+    --point) point=$2; shift 2 ;;
     *) seeds+=("$1"); shift ;;
   esac
 done
 [ ${#seeds[@]} -gt 0 ] || seeds=(7 8 9)
 extra=()
-gamma=$(/usr/bin/python3 -c "print(0.14 * $scale ** 2)")
+case "$point" in
+  optimum) x7=0.14 ;;
+  centre) x7=0.20 ;;
+  *) echo "unknown point $point (optimum or centre)"; exit 2 ;;
+esac
+gamma=$(/usr/bin/python3 -c "print($x7 * $scale ** 2)")
 case "$reading" in
   steel0) ;;
   plate014) extra+=(--set interactions.1.surface_energy="$gamma") ;;
@@ -45,8 +54,14 @@ case "$reading" in
   *) echo "unknown reading $reading"; exit 2 ;;
 esac
 name=$reading
+if [ "$point" = centre ]; then
+  name=$reading-centre
+  extra+=(--set interactions.0.static_friction=0.4 --set interactions.0.rolling_friction=0.20
+          --set interactions.1.static_friction=0.4 --set interactions.2.static_friction=0.4
+          --set interactions.0.surface_energy="$gamma")
+fi
 if [ "$scale" != 1 ]; then
-  name=$reading-r$scale
+  name=$name-r$scale
   extra+=(--set factories.0.radius.nominal="$(/usr/bin/python3 -c "print(1e-3 * $scale)")"
           --set interactions.0.surface_energy="$gamma")
 fi

@@ -17,6 +17,8 @@ import sys
 
 STUDY_MEASURED = (39.34, 1.71)  # Table 2: three piles, four directions each
 STUDY_TARGET = 39.37
+# Table 7's six centre points (runs 5, 7, 8, 12, 13, 29; Table 6 code 0).
+STUDY_CENTRE = (40.99, 41.91, 41.88, 42.41, 41.66, 43.89)
 
 READINGS = {
     "steel0": "soil-steel without cohesion (the study's JKR between soil particles only)",
@@ -28,6 +30,8 @@ READINGS = {
     "gapoff": "soil-steel without cohesion, no friction in the cohesive gap (gap_friction: false)",
     "netstick": "EDEM's rolling torque on the net JKR force, integrated as dry friction that can hold "
                 "(rolling_load: net, rolling_stick: true)",
+    "steel0-centre": "soil-steel without cohesion, at the centre point of the study's response-surface "
+                     "design (Table 6, code 0: X2 = 0.4, X3 = 0.20, X5 = 0.4, X7 = 0.20 J/m^2)",
 }
 
 
@@ -80,8 +84,12 @@ def table(reading, piles):
             + (f"{fmt(statistics.mean(means36))} ± {fmt(statistics.stdev(means36))}° in 36 directions "
                f"({len(means36)} piles), " if len(means36) > 1 else "") +
             f"cone angle atan(H/R) {fmt(statistics.mean([cone_angle(r) for r in piles]))}°. "
-            f"Study: {STUDY_MEASURED[0]} ± {STUDY_MEASURED[1]}° measured, target {STUDY_TARGET}°; "
-            f"difference {fmt(statistics.mean(means4) - STUDY_TARGET)}°.")
+            + (f"Study, its six centre points (Table 7): {fmt(statistics.mean(STUDY_CENTRE))} ± "
+               f"{fmt(statistics.stdev(STUDY_CENTRE))}°; difference "
+               f"{fmt(statistics.mean(means4) - statistics.mean(STUDY_CENTRE))}°."
+               if reading.endswith("-centre") else
+               f"Study: {STUDY_MEASURED[0]} ± {STUDY_MEASURED[1]}° measured, target {STUDY_TARGET}°; "
+               f"difference {fmt(statistics.mean(means4) - STUDY_TARGET)}°."))
     else:
         in36 = f"{fmt(means36[0])}° in 36" if means36 else "36 directions refused by the protractor"
         lines.append(f"One pile: {fmt(means4[0])}° in 4 directions, {in36}.")
