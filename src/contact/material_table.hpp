@@ -54,6 +54,8 @@ class MaterialTable {
   void set_interaction(int a, int b, const Interaction& interaction);
   bool has_interaction(int a, int b) const { return defined_[index(a, b)]; }
   const PairParams& pair(int a, int b) const { return pairs_[index(a, b)]; }
+  /// The parameters of material a with every material b, in order: pair(a, b) is row[b].
+  const PairParams* pair_row(int a) const { return &pairs_[index(a, 0)]; }
   const Material& material(int m) const { return materials_[static_cast<std::size_t>(m)]; }
   int size() const { return static_cast<int>(materials_.size()); }
   const std::vector<Material>& materials() const { return materials_; }

@@ -47,6 +47,8 @@ class NeighborList {
   std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
   std::uint32_t partner(std::size_t pair) const { return partner_[pair]; }
+  /// Every pair's partner, in list order (partner(k) is partners()[k]).
+  const std::uint32_t* partners() const { return partner_.data(); }
   /// The transposed index: the pairs in which particle j is the partner (the second particle)
   /// have the slots incoming_begin(j) .. incoming_end(j) - 1, in ascending pair order, and pair
   /// k has slot incoming_slot(k). The pair loop files j's share of pair k under its slot, so

@@ -51,6 +51,10 @@ class alignas(64) PairBatch {
     partner_[size_] = partner;
     return size_++;
   }
+  /// The fields' storage, field f of lane l at f * capacity() + l: valid until reserve_more()
+  /// grows it. The pair loop writes through it, so that the compiler need not reload the
+  /// batch's own members after every store.
+  double* fields() { return data_.data(); }
   void set(ContactBatchField field, std::size_t lane, double value) {
     data_[field * capacity_ + lane] = value;
   }

@@ -281,6 +281,16 @@ void Simulation::compute_pair_forces(double history_dt) {
   for (std::size_t b = 0; b < blocks; ++b) {
     PairBatch& batch = pair_batches_[static_cast<std::size_t>(omp_get_thread_num())];
     pair_shares_.begin_block(b);
+    // Plain pointers, taken here: the loop below stores into the batch at every pair, and
+    // through members the compiler would have to reload each array's start after each store.
+    const Vec3* position = p.position.data();
+    const Vec3* velocity = p.velocity.data();
+    const Vec3* spin = p.angular_velocity.data();
+    const double* radius = p.radius.data();
+    const double* mass = p.mass.data();
+    const int* material = p.material.data();
+    const std::uint32_t* partner = neighbors_.partners();
+    const ContactHistory* kept = history.data();
     const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
     for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
       // The row sums go where the reduce finishes the particle's force (particles_.force and
@@ -288,28 +298,30 @@ void Simulation::compute_pair_forces(double history_dt) {
       particles_.force[i] = Vec3{};
       particles_.torque[i] = Vec3{};
       particles_.rolling_resistance[i] = 0.0;
-      const Vec3 xi = p.position[i];
-      const Vec3 vi = p.velocity[i];
-      const Vec3 wi = p.angular_velocity[i];
-      const double ri = p.radius[i];
-      const double mass_i = p.mass[i];
-      const int mi = p.material[i];
+      const Vec3 xi = position[i];
+      const Vec3 vi = velocity[i];
+      const Vec3 wi = spin[i];
+      const double ri = radius[i];
+      const double mass_i = mass[i];
+      const PairParams* params_of = materials_.pair_row(material[i]);
       const std::size_t row_begin = neighbors_.row_begin(i), row_end = neighbors_.row_end(i);
       batch.reserve_more(row_end - row_begin);
+      double* lanes = batch.fields();
+      const std::size_t stride = batch.capacity();
       for (std::size_t k = row_begin; k < row_end; ++k) {
         // The partners' data is read through an index, which the hardware cannot foresee: ask
         // for a later pair's position and velocities now, so that they have arrived by then.
         if (k + kPrefetchPairs < pair_count) {
-          const std::uint32_t ahead = neighbors_.partner(k + kPrefetchPairs);
-          __builtin_prefetch(&p.position[ahead]);
-          __builtin_prefetch(&p.velocity[ahead]);
-          __builtin_prefetch(&p.angular_velocity[ahead]);
+          const std::uint32_t ahead = partner[k + kPrefetchPairs];
+          __builtin_prefetch(&position[ahead]);
+          __builtin_prefetch(&velocity[ahead]);
+          __builtin_prefetch(&spin[ahead]);
         }
-        const std::uint32_t j = neighbors_.partner(k);
-        const PairParams& params = materials_.pair(mi, p.material[j]);
-        const Vec3 d = domain_.minimum_image(xi - p.position[j]);
+        const std::uint32_t j = partner[k];
+        const PairParams& params = params_of[material[j]];
+        const Vec3 d = domain_.minimum_image(xi - position[j]);
         const double dist2 = norm2(d);
-        const double rj = p.radius[j];
+        const double rj = radius[j];
         const double touch = ri + rj;
         // Most listed pairs are within the skin but out of range: reject them on squared distance.
         const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
@@ -323,32 +335,33 @@ void Simulation::compute_pair_forces(double history_dt) {
         }
         if (batch.size() > 0 && batch.params() != &params) file_pair_batch(batch, b, history_dt);
         const std::size_t l = batch.add(params, k, static_cast<std::uint32_t>(i), j);
-        batch.set(kBatchDx, l, d.x);
-        batch.set(kBatchDy, l, d.y);
-        batch.set(kBatchDz, l, d.z);
-        batch.set(kBatchDist2, l, dist2);
+        double* lane = lanes + l;
+        lane[kBatchDx * stride] = d.x;
+        lane[kBatchDy * stride] = d.y;
+        lane[kBatchDz * stride] = d.z;
+        lane[kBatchDist2 * stride] = dist2;
         // The scalar law, for the models the batch does not cover, needs only the separation.
         if (!batch_law_covers(params)) continue;
-        const Vec3 dv = vi - p.velocity[j];
-        const Vec3 wj = p.angular_velocity[j];
-        const ContactHistory& h = history[k];
-        batch.set(kBatchRi, l, ri);
-        batch.set(kBatchRj, l, rj);
-        batch.set(kBatchMi, l, mass_i);
-        batch.set(kBatchMj, l, p.mass[j]);
-        batch.set(kBatchDvx, l, dv.x);
-        batch.set(kBatchDvy, l, dv.y);
-        batch.set(kBatchDvz, l, dv.z);
-        batch.set(kBatchWix, l, wi.x);
-        batch.set(kBatchWiy, l, wi.y);
-        batch.set(kBatchWiz, l, wi.z);
-        batch.set(kBatchWjx, l, wj.x);
-        batch.set(kBatchWjy, l, wj.y);
-        batch.set(kBatchWjz, l, wj.z);
-        batch.set(kBatchXix, l, h.tangential.x);
-        batch.set(kBatchXiy, l, h.tangential.y);
-        batch.set(kBatchXiz, l, h.tangential.z);
-        batch.set(kBatchRoot, l, h.jkr_root);
+        const Vec3 dv = vi - velocity[j];
+        const Vec3 wj = spin[j];
+        const ContactHistory& h = kept[k];
+        lane[kBatchRi * stride] = ri;
+        lane[kBatchRj * stride] = rj;
+        lane[kBatchMi * stride] = mass_i;
+        lane[kBatchMj * stride] = mass[j];
+        lane[kBatchDvx * stride] = dv.x;
+        lane[kBatchDvy * stride] = dv.y;
+        lane[kBatchDvz * stride] = dv.z;
+        lane[kBatchWix * stride] = wi.x;
+        lane[kBatchWiy * stride] = wi.y;
+        lane[kBatchWiz * stride] = wi.z;
+        lane[kBatchWjx * stride] = wj.x;
+        lane[kBatchWjy * stride] = wj.y;
+        lane[kBatchWjz * stride] = wj.z;
+        lane[kBatchXix * stride] = h.tangential.x;
+        lane[kBatchXiy * stride] = h.tangential.y;
+        lane[kBatchXiz * stride] = h.tangential.z;
+        lane[kBatchRoot * stride] = h.jkr_root;
       }
       if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
     }
