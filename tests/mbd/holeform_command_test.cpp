@@ -139,6 +139,21 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
           "figures/velocity_jaw_open.png", "figures/velocity_exit.png"}) {
       EXPECT_TRUE(fs::exists(out / f)) << f;
     }
+    // Every picture and link of report.html that is a file resolves, relative to the report
+    // (captions with "(" once cut five of seven <img> short).
+    const std::string html = read_text(out / "report.html");
+    std::size_t links = 0;
+    for (const std::string attribute : {"src=\"", "href=\""}) {
+      for (std::size_t at = html.find(attribute); at != std::string::npos;
+           at = html.find(attribute, at + 1)) {
+        const std::size_t begin = at + attribute.size();
+        const std::string target = html.substr(begin, html.find('"', begin) - begin);
+        if (target.empty() || target[0] == '#' || target.find("://") != std::string::npos) continue;
+        ++links;
+        EXPECT_TRUE(fs::exists(out / target)) << "report.html links " << target;
+      }
+    }
+    EXPECT_GE(links, 7u) << "the seven figures above, at least";
   }
 }
 
