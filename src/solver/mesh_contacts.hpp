@@ -57,6 +57,9 @@ class MeshContacts {
   double skin() const { return skin_; }
   /// Whether the lists are for exactly `particles` particles (none added or lost since).
   bool covers(std::size_t particles) const { return slot_base_.size() == particles; }
+  /// Whether particle i has slots, that is candidate triangles or a contact to carry; evaluate()
+  /// of any other particle does nothing.
+  bool has_slots(std::size_t i) const { return i < slot_base_.size() && slot_base_[i] >= 0; }
 
   /// Evaluates the contacts of particle i and adds the reactions to mesh_force/mesh_torque
   /// (indexed by mesh; torques about each mesh's reference point).

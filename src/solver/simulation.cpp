@@ -502,7 +502,10 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
         rolling += out.rolling_i;
         wall_block_force_[b * walls + w] -= out.force;
       }
-      if (meshes_count > 0) {
+      // Asked inline: most particles have no triangle near, and a call that returns an empty
+      // result by value for each of them cost a sixth of a funnel's reduce (the caller's loads
+      // of the result wait for the callee's stores).
+      if (meshes_count > 0 && mesh_contacts_.has_slots(i)) {
         const MeshContactResult mesh = mesh_contacts_.evaluate(
             i, p, meshes_, materials_, cohesive_gap_bound_, history_dt,
             &mesh_block_force_[b * meshes_count], &mesh_block_torque_[b * meshes_count]);
