@@ -39,6 +39,8 @@ class PairShares {
     handle_.assign(pairs, kNone);
     const std::size_t blocks = (rows + kRows - 1) / kRows;
     block_.resize(blocks);  // a block's buffer keeps its capacity from step to step
+    base_.resize(blocks);
+    for (std::size_t b = 0; b < blocks; ++b) base_[b] = block_[b].shares.data();
     unsigned block_bits = 1;
     while (block_bits < 31 && (std::size_t{1} << block_bits) < blocks) ++block_bits;
     local_bits_ = 32 - block_bits;
@@ -54,6 +56,9 @@ class PairShares {
     if (shares.size() + 1 >= std::size_t{1} << local_bits_) too_many_shares(local_bits_);
     handle_[slot] = static_cast<std::uint32_t>(block << local_bits_ | shares.size());
     shares.push_back(share);
+    // Written only when the buffer moved (it grows): neighbouring blocks' entries share a cache
+    // line, and their blocks may be another thread's.
+    if (base_[block] != shares.data()) base_[block] = shares.data();
   }
   /// The pair of slot `slot` does not act this step.
   void clear(std::size_t slot) { handle_[slot] = kNone; }
@@ -61,7 +66,7 @@ class PairShares {
   const Share* find(std::size_t slot) const {
     const std::uint32_t h = handle_[slot];
     if (h == kNone) return nullptr;
-    return &block_[h >> local_bits_].shares[h & ((std::uint32_t{1} << local_bits_) - 1)];
+    return base_[h >> local_bits_] + (h & ((std::uint32_t{1} << local_bits_) - 1));
   }
 
  private:
@@ -78,6 +83,9 @@ class PairShares {
   };
   std::vector<std::uint32_t> handle_;  // per slot: block << local_bits_ | index
   std::vector<Block> block_;           // per block of kRows rows: its acting pairs' shares
+  // Each block's first share, 8 B a block: the reduce finds a share through this small array,
+  // which stays in the first-level cache, instead of through the vectors' 64-B Block records.
+  std::vector<Share*> base_;
   unsigned local_bits_ = 31;
 };
 

@@ -205,6 +205,7 @@ void Simulation::rebuild(bool tools_stale) {
   listed_count_ = particles_.size();
   pending_insertions_ = false;
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
+  find_reduce_dependencies();
   mark_live_pairs();
   find_wall_candidates();
 }
@@ -253,120 +254,170 @@ void Simulation::rebuild_tool_candidates() {
 }
 
 void Simulation::compute_forces(double history_dt, bool kick) {
-  compute_pair_forces(history_dt);
+  const std::size_t blocks = (particles_.size() + kWallBlock - 1) / kWallBlock;
+  wall_block_force_.assign(blocks * walls_.size(), Vec3{});
+  mesh_block_force_.assign(blocks * meshes_.size(), Vec3{});
+  mesh_block_torque_.assign(blocks * meshes_.size(), Vec3{});
+  compute_pair_forces(history_dt, kick);
   reduce_forces(history_dt, kick);
 }
 
-void Simulation::compute_pair_forces(double history_dt) {
-  ScopedPhase phase(timers_.pair_forces);
+void Simulation::find_reduce_dependencies() {
+  // Pair (i, j) is in row i < j, so the shares of a block's particles come from rows at or
+  // before the block: the first such row is all the pair loop needs to know (see there).
   const std::size_t n = particles_.size();
-  const Particles& p = particles_;
-  std::vector<ContactHistory>& history = neighbors_.history();
-  std::uint8_t* live = pair_live_.data();
-  const double gap_bound = cohesive_gap_bound_;
-  const std::size_t blocks = pair_shares_.blocks();
-  const std::size_t pair_count = neighbors_.pair_count();
+  const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;
+  reduce_first_row_.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) reduce_first_row_[b] = b * kWallBlock;
+  const std::uint32_t* partner = neighbors_.partners();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
+      std::size_t& first = reduce_first_row_[partner[k] / kWallBlock];
+      first = std::min(first, i);
+    }
+  }
+}
+
+void Simulation::compute_pair_forces(double history_dt, bool kick) {
+  ScopedPhase phase(timers_.pair_forces);
+  static_assert(kWallBlock % PairShares::kRows == 0, "a reduce block is whole pair blocks");
+  constexpr std::size_t kPairBlocksPerReduce = kWallBlock / PairShares::kRows;
+  const std::size_t n = particles_.size();
+  const std::size_t pair_blocks = pair_shares_.blocks();
+  const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;  // the reduce's
   // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
   // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
   // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
   // thread still even out the load of a flow whose blocks hold very different numbers of pairs.
   // Blocks stay the unit of the results, so they do not depend on the thread count.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
-  const int run = static_cast<int>(std::max<std::size_t>(1, blocks / (8 * threads)));
-  // Three passes per batch of rows: the pairs in reach are gathered into the thread's batch, the
-  // law runs over the whole batch (in vector registers where it covers the pairs' models), and
-  // the results are filed in list order (file_pair_batch): the same sums as one pair at a time.
+  const std::size_t run = std::max<std::size_t>(1, blocks / (8 * threads));
+  const std::size_t runs = (blocks + run - 1) / run;
+  reduce_done_.assign(blocks, 0);
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
-#pragma omp parallel for schedule(dynamic, run) if (n > kParallelMinimum)
-  for (std::size_t b = 0; b < blocks; ++b) {
+    // Each reduce block is reduced (reduce_block) as soon as the last share of its particles is
+    // filed, while those shares are still in the core's cache: read back after the whole pair
+    // loop they came from memory, and waiting for them was most of the reduce. Its shares come
+    // from rows reduce_first_row_ and later, up to its own; once those rows are done, nothing
+    // else in the pair loop reads its particles (a row reads only later particles), so their
+    // velocities may be kicked. A thread knows that of the rows of its own run (done in order),
+    // or of all rows before when it runs alone; the other blocks wait for reduce_forces(). Each
+    // block's sums are the same either way.
+#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
+  for (std::size_t r = 0; r < runs; ++r) {
     PairBatch& batch = pair_batches_[static_cast<std::size_t>(omp_get_thread_num())];
-    pair_shares_.begin_block(b);
-    // Plain pointers, taken here: the loop below stores into the batch at every pair, and
-    // through members the compiler would have to reload each array's start after each store.
-    const Vec3* position = p.position.data();
-    const Vec3* velocity = p.velocity.data();
-    const Vec3* spin = p.angular_velocity.data();
-    const double* radius = p.radius.data();
-    const double* mass = p.mass.data();
-    const int* material = p.material.data();
-    const std::uint32_t* partner = neighbors_.partners();
-    const ContactHistory* kept = history.data();
-    const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
-    for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
-      // The row sums go where the reduce finishes the particle's force (particles_.force and
-      // .torque, .rolling_resistance): no array of their own (56 B a particle).
-      particles_.force[i] = Vec3{};
-      particles_.torque[i] = Vec3{};
-      particles_.rolling_resistance[i] = 0.0;
-      const Vec3 xi = position[i];
-      const Vec3 vi = velocity[i];
-      const Vec3 wi = spin[i];
-      const double ri = radius[i];
-      const double mass_i = mass[i];
-      const PairParams* params_of = materials_.pair_row(material[i]);
-      const std::size_t row_begin = neighbors_.row_begin(i), row_end = neighbors_.row_end(i);
-      batch.reserve_more(row_end - row_begin);
-      double* lanes = batch.fields();
-      const std::size_t stride = batch.capacity();
-      for (std::size_t k = row_begin; k < row_end; ++k) {
-        // The partners' data is read through an index, which the hardware cannot foresee: ask
-        // for a later pair's position and velocities now, so that they have arrived by then.
-        if (k + kPrefetchPairs < pair_count) {
-          const std::uint32_t ahead = partner[k + kPrefetchPairs];
-          __builtin_prefetch(&position[ahead]);
-          __builtin_prefetch(&velocity[ahead]);
-          __builtin_prefetch(&spin[ahead]);
-        }
-        const std::uint32_t j = partner[k];
-        const PairParams& params = params_of[material[j]];
-        const Vec3 d = domain_.minimum_image(xi - position[j]);
-        const double dist2 = norm2(d);
-        const double rj = radius[j];
-        const double touch = ri + rj;
-        // Most listed pairs are within the skin but out of range: reject them on squared distance.
-        const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
-        if (dist2 >= reach * reach) {
-          if (live[k] != 0) {
-            if (history[k].bonded != 0.0) history[k] = ContactHistory{};
-            pair_shares_.clear(neighbors_.incoming_slot(k));
-            live[k] = 0;
-          }
-          continue;
-        }
-        if (batch.size() > 0 && batch.params() != &params) file_pair_batch(batch, b, history_dt);
-        const std::size_t l = batch.add(params, k, static_cast<std::uint32_t>(i), j);
-        double* lane = lanes + l;
-        lane[kBatchDx * stride] = d.x;
-        lane[kBatchDy * stride] = d.y;
-        lane[kBatchDz * stride] = d.z;
-        lane[kBatchDist2 * stride] = dist2;
-        // The scalar law, for the models the batch does not cover, needs only the separation.
-        if (!batch_law_covers(params)) continue;
-        const Vec3 dv = vi - velocity[j];
-        const Vec3 wj = spin[j];
-        const ContactHistory& h = kept[k];
-        lane[kBatchRi * stride] = ri;
-        lane[kBatchRj * stride] = rj;
-        lane[kBatchMi * stride] = mass_i;
-        lane[kBatchMj * stride] = mass[j];
-        lane[kBatchDvx * stride] = dv.x;
-        lane[kBatchDvy * stride] = dv.y;
-        lane[kBatchDvz * stride] = dv.z;
-        lane[kBatchWix * stride] = wi.x;
-        lane[kBatchWiy * stride] = wi.y;
-        lane[kBatchWiz * stride] = wi.z;
-        lane[kBatchWjx * stride] = wj.x;
-        lane[kBatchWjy * stride] = wj.y;
-        lane[kBatchWjz * stride] = wj.z;
-        lane[kBatchXix * stride] = h.tangential.x;
-        lane[kBatchXiy * stride] = h.tangential.y;
-        lane[kBatchXiz * stride] = h.tangential.z;
-        lane[kBatchRoot * stride] = h.jkr_root;
+    const bool alone = omp_get_num_threads() == 1;
+    const std::size_t first = r * run, last = std::min(blocks, first + run);
+    for (std::size_t w = first; w < last; ++w) {
+      const std::size_t end = std::min(pair_blocks, (w + 1) * kPairBlocksPerReduce);
+      for (std::size_t b = w * kPairBlocksPerReduce; b < end; ++b) {
+        pair_block(b, batch, history_dt);
       }
-      if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
+      if (alone || reduce_first_row_[w] >= first * kWallBlock) {
+        reduce_block(w, history_dt, kick);
+        reduce_done_[w] = 1;
+      }
     }
-    if (batch.size() > 0) file_pair_batch(batch, b, history_dt);
   }
+}
+
+// The pair loop over the rows of block b. Three passes per batch of rows: the pairs in reach are
+// gathered into the thread's batch, the law runs over the whole batch (in vector registers where
+// it covers the pairs' models), and the results are filed in list order (file_pair_batch): the
+// same sums as one pair at a time.
+void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) {
+  const std::size_t n = particles_.size();
+  const Particles& p = particles_;
+  std::vector<ContactHistory>& history = neighbors_.history();
+  std::uint8_t* live = pair_live_.data();
+  const double gap_bound = cohesive_gap_bound_;
+  const std::size_t pair_count = neighbors_.pair_count();
+  pair_shares_.begin_block(b);
+  // Plain pointers, taken here: the loop below stores into the batch at every pair, and
+  // through members the compiler would have to reload each array's start after each store.
+  const Vec3* position = p.position.data();
+  const Vec3* velocity = p.velocity.data();
+  const Vec3* spin = p.angular_velocity.data();
+  const double* radius = p.radius.data();
+  const double* mass = p.mass.data();
+  const int* material = p.material.data();
+  const std::uint32_t* partner = neighbors_.partners();
+  const ContactHistory* kept = history.data();
+  const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
+  for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
+    // The row sums go where the reduce finishes the particle's force (particles_.force and
+    // .torque, .rolling_resistance): no array of their own (56 B a particle).
+    particles_.force[i] = Vec3{};
+    particles_.torque[i] = Vec3{};
+    particles_.rolling_resistance[i] = 0.0;
+    const Vec3 xi = position[i];
+    const Vec3 vi = velocity[i];
+    const Vec3 wi = spin[i];
+    const double ri = radius[i];
+    const double mass_i = mass[i];
+    const PairParams* params_of = materials_.pair_row(material[i]);
+    const std::size_t row_begin = neighbors_.row_begin(i), row_end = neighbors_.row_end(i);
+    batch.reserve_more(row_end - row_begin);
+    double* lanes = batch.fields();
+    const std::size_t stride = batch.capacity();
+    for (std::size_t k = row_begin; k < row_end; ++k) {
+      // The partners' data is read through an index, which the hardware cannot foresee: ask
+      // for a later pair's position and velocities now, so that they have arrived by then.
+      if (k + kPrefetchPairs < pair_count) {
+        const std::uint32_t ahead = partner[k + kPrefetchPairs];
+        __builtin_prefetch(&position[ahead]);
+        __builtin_prefetch(&velocity[ahead]);
+        __builtin_prefetch(&spin[ahead]);
+      }
+      const std::uint32_t j = partner[k];
+      const PairParams& params = params_of[material[j]];
+      const Vec3 d = domain_.minimum_image(xi - position[j]);
+      const double dist2 = norm2(d);
+      const double rj = radius[j];
+      const double touch = ri + rj;
+      // Most listed pairs are within the skin but out of range: reject them on squared distance.
+      const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
+      if (dist2 >= reach * reach) {
+        if (live[k] != 0) {
+          if (history[k].bonded != 0.0) history[k] = ContactHistory{};
+          pair_shares_.clear(neighbors_.incoming_slot(k));
+          live[k] = 0;
+        }
+        continue;
+      }
+      if (batch.size() > 0 && batch.params() != &params) file_pair_batch(batch, b, history_dt);
+      const std::size_t l = batch.add(params, k, static_cast<std::uint32_t>(i), j);
+      double* lane = lanes + l;
+      lane[kBatchDx * stride] = d.x;
+      lane[kBatchDy * stride] = d.y;
+      lane[kBatchDz * stride] = d.z;
+      lane[kBatchDist2 * stride] = dist2;
+      // The scalar law, for the models the batch does not cover, needs only the separation.
+      if (!batch_law_covers(params)) continue;
+      const Vec3 dv = vi - velocity[j];
+      const Vec3 wj = spin[j];
+      const ContactHistory& h = kept[k];
+      lane[kBatchRi * stride] = ri;
+      lane[kBatchRj * stride] = rj;
+      lane[kBatchMi * stride] = mass_i;
+      lane[kBatchMj * stride] = mass[j];
+      lane[kBatchDvx * stride] = dv.x;
+      lane[kBatchDvy * stride] = dv.y;
+      lane[kBatchDvz * stride] = dv.z;
+      lane[kBatchWix * stride] = wi.x;
+      lane[kBatchWiy * stride] = wi.y;
+      lane[kBatchWiz * stride] = wi.z;
+      lane[kBatchWjx * stride] = wj.x;
+      lane[kBatchWjy * stride] = wj.y;
+      lane[kBatchWjz * stride] = wj.z;
+      lane[kBatchXix * stride] = h.tangential.x;
+      lane[kBatchXiy * stride] = h.tangential.y;
+      lane[kBatchXiz * stride] = h.tangential.z;
+      lane[kBatchRoot * stride] = h.jkr_root;
+    }
+    if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
+  }
+  if (batch.size() > 0) file_pair_batch(batch, b, history_dt);
 }
 
 // Runs the law over a batch and files each lane's result in the batch's (list) order: the pair's
@@ -446,81 +497,86 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
   batch.clear();
 }
 
-// Per particle, in a fixed order: the pairs it heads, the pairs it is partner of, then the
-// walls; then (during a step) the closing half kick. Blocks of particles are fixed, so the wall
-// sums are the same whatever the thread count.
+// The reduce blocks the pair loop could not reduce on the way (compute_pair_forces).
 void Simulation::reduce_forces(double history_dt, bool kick) {
   ScopedPhase phase(timers_.reduce);
+  std::vector<std::size_t>& waiting = reduce_waiting_;
+  waiting.clear();
+  for (std::size_t b = 0; b < reduce_done_.size(); ++b) {
+    if (reduce_done_[b] == 0) waiting.push_back(b);
+  }
+#pragma omp parallel for schedule( \
+    dynamic, 1) if (waiting.size() > 1 && particles_.size() > kParallelMinimum)
+  for (std::size_t k = 0; k < waiting.size(); ++k) reduce_block(waiting[k], history_dt, kick);
+}
+
+// Per particle of reduce block b, in a fixed order: the pairs it heads, the pairs it is partner
+// of, then the walls; then (during a step) the closing half kick. Blocks of particles are fixed,
+// so the wall sums are the same whatever the thread count.
+void Simulation::reduce_block(std::size_t b, double history_dt, bool kick) {
   const std::size_t n = particles_.size();
   const std::size_t walls = walls_.size();
-  const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;
-  wall_block_force_.assign(blocks * walls, Vec3{});
   const std::size_t meshes_count = meshes_.size();
-  mesh_block_force_.assign(blocks * meshes_count, Vec3{});
-  mesh_block_torque_.assign(blocks * meshes_count, Vec3{});
   Particles& p = particles_;
   const double half_dt = 0.5 * settings_.time_step;
   const Vec3 g = settings_.gravity;
-#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t end = std::min(n, (b + 1) * kWallBlock);
-    for (std::size_t i = b * kWallBlock; i < end; ++i) {
-      Vec3 f = p.force[i], t = p.torque[i];  // the sums over i's own row (pair loop)
-      double rolling = p.rolling_resistance[i];
-      for (std::size_t slot = neighbors_.incoming_begin(i); slot < neighbors_.incoming_end(i);
-           ++slot) {
-        const PairShares::Share* share = pair_shares_.find(slot);
-        if (share == nullptr) continue;
-        f -= share->force;
-        t += share->torque_j;
-        rolling += share->rolling_j;
+  const std::size_t end = std::min(n, (b + 1) * kWallBlock);
+  for (std::size_t i = b * kWallBlock; i < end; ++i) {
+    Vec3 f = p.force[i], t = p.torque[i];  // the sums over i's own row (pair loop)
+    double rolling = p.rolling_resistance[i];
+    for (std::size_t slot = neighbors_.incoming_begin(i); slot < neighbors_.incoming_end(i);
+         ++slot) {
+      const PairShares::Share* share = pair_shares_.find(slot);
+      if (share == nullptr) continue;
+      f -= share->force;
+      t += share->torque_j;
+      rolling += share->rolling_j;
+    }
+    const double r = p.radius[i];
+    // The walls within reach, in increasing order as before culling: the same sums.
+    for (std::uint64_t m = wall_candidates_[i]; m != 0; m &= m - 1) {
+      const auto w = static_cast<std::size_t>(std::countr_zero(m));
+      const PlaneWall& wall = walls_[w];
+      ContactHistory& history = wall_history_[i * walls + w];
+      const PairParams& params = materials_.pair(p.material[i], wall.material);
+      const double gap = wall.distance(p.position[i]);
+      ContactInput c;
+      c.overlap = r - gap;
+      if (!contact_in_range(params, c.overlap, r, history)) {
+        if (history.bonded != 0.0) history = ContactHistory{};
+        continue;
       }
-      const double r = p.radius[i];
-      // The walls within reach, in increasing order as before culling: the same sums.
-      for (std::uint64_t m = wall_candidates_[i]; m != 0; m &= m - 1) {
-        const auto w = static_cast<std::size_t>(std::countr_zero(m));
-        const PlaneWall& wall = walls_[w];
-        ContactHistory& history = wall_history_[i * walls + w];
-        const PairParams& params = materials_.pair(p.material[i], wall.material);
-        const double gap = wall.distance(p.position[i]);
-        ContactInput c;
-        c.overlap = r - gap;
-        if (!contact_in_range(params, c.overlap, r, history)) {
-          if (history.bonded != 0.0) history = ContactHistory{};
-          continue;
-        }
-        c.normal = wall.normal;
-        c.r_eff = r;
-        c.m_eff = p.mass[i];
-        c.arm_i = gap;
-        c.omega_i = p.angular_velocity[i];
-        c.v_rel = p.velocity[i] - wall.velocity - cross(c.arm_i * c.omega_i, c.normal);
-        c.rolling_inertia = p.inertia[i] + p.mass[i] * r * r;
-        const ContactOutput out = evaluate_contact(params, c, history, history_dt);
-        f += out.force;
-        t += out.torque_i;
-        rolling += out.rolling_i;
-        wall_block_force_[b * walls + w] -= out.force;
-      }
-      // Asked inline: most particles have no triangle near, and a call that returns an empty
-      // result by value for each of them cost a sixth of a funnel's reduce (the caller's loads
-      // of the result wait for the callee's stores).
-      if (meshes_count > 0 && mesh_contacts_.has_slots(i)) {
-        const MeshContactResult mesh = mesh_contacts_.evaluate(
-            i, p, meshes_, materials_, cohesive_gap_bound_, history_dt,
-            &mesh_block_force_[b * meshes_count], &mesh_block_torque_[b * meshes_count]);
-        f += mesh.force;
-        t += mesh.torque;
-        rolling += mesh.rolling;
-      }
-      p.force[i] = f;
-      p.torque[i] = t;
-      p.rolling_resistance[i] = rolling;
-      if (kick) {
-        p.velocity[i] += half_dt * (f * p.inv_mass[i] + g);
-        p.angular_velocity[i] = spin_kick_with_dry_rolling(p.angular_velocity[i], t, rolling,
-                                                           half_dt * p.inv_inertia[i]);
-      }
+      c.normal = wall.normal;
+      c.r_eff = r;
+      c.m_eff = p.mass[i];
+      c.arm_i = gap;
+      c.omega_i = p.angular_velocity[i];
+      c.v_rel = p.velocity[i] - wall.velocity - cross(c.arm_i * c.omega_i, c.normal);
+      c.rolling_inertia = p.inertia[i] + p.mass[i] * r * r;
+      const ContactOutput out = evaluate_contact(params, c, history, history_dt);
+      f += out.force;
+      t += out.torque_i;
+      rolling += out.rolling_i;
+      wall_block_force_[b * walls + w] -= out.force;
+    }
+    // Asked inline: most particles have no triangle near, and a call that returns an empty
+    // result by value for each of them cost a sixth of a funnel's reduce (the caller's loads
+    // of the result wait for the callee's stores).
+    if (meshes_count > 0 && mesh_contacts_.has_slots(i)) {
+      const MeshContactResult mesh = mesh_contacts_.evaluate(
+          i, p, meshes_, materials_, cohesive_gap_bound_, history_dt,
+          &mesh_block_force_[b * meshes_count], &mesh_block_torque_[b * meshes_count]);
+      f += mesh.force;
+      t += mesh.torque;
+      rolling += mesh.rolling;
+    }
+    p.force[i] = f;
+    p.torque[i] = t;
+    p.rolling_resistance[i] = rolling;
+    if (kick) {
+      p.velocity[i] += half_dt * (f * p.inv_mass[i] + g);
+      p.angular_velocity[i] =
+          spin_kick_with_dry_rolling(p.angular_velocity[i], t, rolling, half_dt * p.inv_inertia[i]);
     }
   }
 }
@@ -742,6 +798,7 @@ void Simulation::restore_state(SimulationState state) {
   r_min_ = smallest_radius();
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
+  find_reduce_dependencies();
   pending_insertions_ = false;
   initialized_ = true;
   mark_live_pairs();

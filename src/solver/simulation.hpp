@@ -159,8 +159,14 @@ class Simulation {
   /// Energy a particle of radius r can gain from forming cohesive contacts (J), an upper bound.
   double cohesion_allowance(double r) const;
   void compute_forces(double history_dt, bool kick);
-  void compute_pair_forces(double history_dt);
+  /// The pair loop, which also reduces each block of particles whose shares are all filed.
+  void compute_pair_forces(double history_dt, bool kick);
+  void pair_block(std::size_t block, PairBatch& batch, double history_dt);
+  /// The blocks the pair loop left, then reduced one by one (reduce_block).
   void reduce_forces(double history_dt, bool kick);
+  void reduce_block(std::size_t block, double history_dt, bool kick);
+  /// reduce_first_row_ from the list (after a rebuild or a restore).
+  void find_reduce_dependencies();
   /// The law over one thread's batch of pairs in reach, and their results filed in list order.
   void file_pair_batch(PairBatch& batch, std::size_t block, double history_dt);
   /// Marks, per particle, the walls it can reach before the next rebuild (from the reference
@@ -206,7 +212,12 @@ class Simulation {
   // to clear, so the pair loop rejects it without reading its 64-byte history.
   std::vector<std::uint8_t> pair_live_;
   std::vector<PairBatch> pair_batches_;  // per thread: the pair loop's batch
-  double cohesive_gap_bound_ = 0.0;      // largest JKR range of any pair (m)
+  // Per reduce block (kWallBlock particles): the first row with a partner in it, and whether the
+  // pair loop reduced it this step; the blocks it did not, for reduce_forces().
+  std::vector<std::size_t> reduce_first_row_;
+  std::vector<std::uint8_t> reduce_done_;
+  std::vector<std::size_t> reduce_waiting_;
+  double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).
