@@ -37,6 +37,7 @@ clod_test(motion_tests
   motion/prescribed_motion_test.cpp
 )
 clod_test(neighbor_tests
+  neighbor/cell_grid_test.cpp
   neighbor/neighbor_list_test.cpp
   neighbor/rebuild_criterion_test.cpp
 )

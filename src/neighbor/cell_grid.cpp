@@ -5,7 +5,8 @@
 
 namespace clod {
 
-void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, double min_cell_size) {
+void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, double min_cell_size,
+                     Order order) {
   const std::size_t n = positions.size();
   Vec3 lo, hi;
   for (int a = 0; a < 3; ++a) {
@@ -52,6 +53,16 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     inv_size_[a] = domain.periodic[a] ? dims_[a] / (hi[a] - lo[a]) : 1.0 / size;
   }
 
+  axes_ = {0, 1, 2};
+  if (order == Order::kLongAxisSlowest) {
+    int slowest = 2;
+    for (int a = 0; a < 2; ++a) {
+      if (dims_[a] > 2 * dims_[2] && dims_[a] > dims_[slowest]) slowest = a;
+    }
+    // The other two keep their order: x before y before z.
+    if (slowest == 0) axes_ = {1, 2, 0};
+    if (slowest == 1) axes_ = {0, 2, 1};
+  }
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   cell_of_.resize(n);
   // Counting sort in place, without a second array of cell size (a funnel's grid has ten times
@@ -59,13 +70,14 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
   // and a copy): particles of cell c are counted at c + 2, the prefix sum makes entry c + 1 the
   // start of cell c, and filling advances it to the start of cell c + 1. One entry spare.
   cell_start_.assign(cells + 2, 0);
+  const auto [a0, a1, a2] = axes_;
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
       c[a] = std::clamp(static_cast<int>((positions[i][a] - origin_[a]) * inv_size_[a]), 0,
                         dims_[a] - 1);
     }
-    const auto cell = static_cast<std::uint32_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
+    const auto cell = static_cast<std::uint32_t>((c[a2] * dims_[a1] + c[a1]) * dims_[a0] + c[a0]);
     cell_of_[i] = cell;
     ++cell_start_[cell + 2];
   }

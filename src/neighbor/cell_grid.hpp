@@ -12,9 +12,19 @@ namespace clod {
 
 class CellGrid {
  public:
+  /// How cells are numbered, and so the order of sorted(): x fastest and z slowest, or (for a
+  /// spatial sort) with the slowest axis the one that has more than twice as many cells as z,
+  /// if any. Each slab of cells across the slowest axis then holds few particles, and a
+  /// particle's neighbours lie within about two slabs of it in the sorted order: for a long,
+  /// flat bed (200,000 particles, 250 x 50 x 21 cells) that is about 1,700 particles instead
+  /// of 20,000, so that the pair loop finds its partners, and the reduce the shares of its
+  /// particles, in the core's cache. A tall scene (a funnel) keeps z slowest.
+  enum class Order { kZSlowest, kLongAxisSlowest };
   /// Bins positions into cells no smaller than `min_cell_size` (m). Periodic axes span the domain;
-  /// other axes span the particles' bounding box.
-  void build(std::span<const Vec3> positions, const Domain& domain, double min_cell_size);
+  /// other axes span the particles' bounding box. Only kZSlowest cells can be searched
+  /// (neighbor_cells, for_each_neighbor_run).
+  void build(std::span<const Vec3> positions, const Domain& domain, double min_cell_size,
+             Order order = Order::kZSlowest);
 
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   std::uint32_t cell_of(std::size_t particle) const { return cell_of_[particle]; }
@@ -73,6 +83,7 @@ class CellGrid {
 
  private:
   std::array<int, 3> dims_{1, 1, 1};
+  std::array<int, 3> axes_{0, 1, 2};  // fastest to slowest, for the cell numbers
   std::array<bool, 3> periodic_{};
   Vec3 origin_;
   Vec3 inv_size_;

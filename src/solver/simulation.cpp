@@ -154,7 +154,7 @@ void Simulation::rebuild(bool tools_stale) {
   const bool sort =
       neighbors_.builds() % static_cast<std::size_t>(std::max(1, settings_.sort_every)) == 0;
   if (sort && !order.empty()) {
-    sort_grid_.build(particles_.position, domain_, cell_size);
+    sort_grid_.build(particles_.position, domain_, cell_size, CellGrid::Order::kLongAxisSlowest);
     order.clear();
     for (std::uint32_t i : sort_grid_.sorted()) {
       if (!domain_.outside(particles_.position[i])) order.push_back(i);
