@@ -50,9 +50,13 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
 }
 
 TEST(Determinism, RunsOfBlocksPerThreadGiveTheSameStateAsOneThread) {
-  // The pair loop hands out runs of about blocks / (8 threads) consecutive 256-row blocks: with
-  // 10,000 particles (40 blocks) that is five blocks a run on 1 thread and two on 2, so this
-  // bed, unlike the one above (16 blocks: runs of one), takes runs longer than one block in both.
+  // The pair loop hands out runs of consecutive 1,024-particle blocks, each of four 256-row pair
+  // blocks, and reduces a block inside the loop once every row with a partner in it is done (on
+  // 1 thread always, on 2 when those rows are in the thread's own run): with 10,000 particles
+  // (40 pair blocks) a run's pair blocks share the handles' cache lines and its reduce blocks
+  // are reduced inside the loop or after it. A pair loop that reduced a block too early (before
+  // another thread's rows had read its velocities) fails these tests (tried: every one of three
+  // runs failed at least one of them).
   expect_same_state_on_one_and_two_threads(10000, 0.04, 0.08);
 }
 
