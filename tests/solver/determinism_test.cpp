@@ -50,13 +50,11 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
 }
 
 TEST(Determinism, RunsOfBlocksPerThreadGiveTheSameStateAsOneThread) {
-  // The pair loop hands out runs of consecutive 1,024-particle blocks, each of four 256-row pair
-  // blocks, and reduces a block inside the loop once every row with a partner in it is done (on
-  // 1 thread always, on 2 when those rows are in the thread's own run): with 10,000 particles
-  // (40 pair blocks) a run's pair blocks share the handles' cache lines and its reduce blocks
-  // are reduced inside the loop or after it. A pair loop that reduced a block too early (before
-  // another thread's rows had read its velocities) fails these tests (tried: every one of three
-  // runs failed at least one of them).
+  // The pair loop hands out runs of consecutive 1,024-particle blocks (four 256-row pair blocks
+  // each) and reduces a block inside the loop once every row with a partner in it is done: on 1
+  // thread always, on 2 only when those rows lie in the same run. This bed (10 blocks) takes both
+  // paths on 2 threads. A loop that reduced blocks too early, before another thread's rows had
+  // read their velocities, failed these tests in each of three tries.
   expect_same_state_on_one_and_two_threads(10000, 0.04, 0.08);
 }
 
