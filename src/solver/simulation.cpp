@@ -17,8 +17,9 @@
 namespace clod {
 
 namespace {
-// Wall forces are summed per block of this many particles, then over blocks in order: the sum
-// is the same whatever the thread count.
+// The reduce works in blocks of this many particles (compute_pair_forces), and wall and tool
+// forces are summed per block, then over blocks in order: the sum is the same whatever the
+// thread count.
 constexpr std::size_t kWallBlock = 1024;
 // The pair loop prefetches the partner of the pair this many ahead in the list.
 constexpr std::size_t kPrefetchPairs = 16;
