@@ -21,6 +21,10 @@ namespace {
 // forces are summed per block, then over blocks in order: the sum is the same whatever the
 // thread count.
 constexpr std::size_t kWallBlock = 1024;
+/// The reduce's blocks for n particles (the last may be partial).
+constexpr std::size_t reduce_blocks(std::size_t n) {
+  return (n + kWallBlock - 1) / kWallBlock;
+}
 // The pair loop prefetches the partner of the pair this many ahead in the list.
 constexpr std::size_t kPrefetchPairs = 16;
 // Below this many particles a parallel region costs more than it saves.
@@ -255,7 +259,7 @@ void Simulation::rebuild_tool_candidates() {
 }
 
 void Simulation::compute_forces(double history_dt, bool kick) {
-  const std::size_t blocks = (particles_.size() + kWallBlock - 1) / kWallBlock;
+  const std::size_t blocks = reduce_blocks(particles_.size());
   wall_block_force_.assign(blocks * walls_.size(), Vec3{});
   mesh_block_force_.assign(blocks * meshes_.size(), Vec3{});
   mesh_block_torque_.assign(blocks * meshes_.size(), Vec3{});
@@ -267,7 +271,7 @@ void Simulation::find_reduce_dependencies() {
   // Pair (i, j) is in row i < j, so the shares of a block's particles come from rows at or
   // before the block: the first such row is all the pair loop needs to know (see there).
   const std::size_t n = particles_.size();
-  const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;
+  const std::size_t blocks = reduce_blocks(n);
   reduce_first_row_.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b) reduce_first_row_[b] = b * kWallBlock;
   const std::uint32_t* partner = neighbors_.partners();
@@ -285,7 +289,7 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   constexpr std::size_t kPairBlocksPerReduce = kWallBlock / PairShares::kRows;
   const std::size_t n = particles_.size();
   const std::size_t pair_blocks = pair_shares_.blocks();
-  const std::size_t blocks = (n + kWallBlock - 1) / kWallBlock;  // the reduce's
+  const std::size_t blocks = reduce_blocks(n);
   // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
   // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
   // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
