@@ -237,6 +237,7 @@ void write_state(const std::string& path, const State& s, const std::string& dig
   w.vector(p.tag);
   w.vector(p.id);
   w.vector(s.reference_position);
+  w.vector(s.listed_radius);
   w.value(static_cast<std::uint64_t>(s.listed_count));
   w.vector(s.wall_history);
   w.vector(s.neighbors.offsets);
@@ -357,6 +358,7 @@ LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path) {
   p.tag = r.vector<int>();
   p.id = r.vector<std::int64_t>();
   s.reference_position = r.vector<Vec3>();
+  s.listed_radius = r.vector<double>();
   s.listed_count = r.value<std::uint64_t>();
   s.wall_history = r.vector<ContactHistory>();
   s.neighbors.offsets = r.vector<std::size_t>();
@@ -378,8 +380,9 @@ LoadedCheckpoint parse_checkpoint(std::string bytes, const std::string& path) {
   if (has_mechanism == 1) out.mechanism = read_mechanism(r);
   if (!r.done()) throw InputError(path + ": unexpected data after the checkpoint's end");
   const std::size_t n = p.position.size();
-  for (std::size_t size : {p.velocity.size(), p.radius.size(), p.id.size(),
-                           p.rolling_resistance.size(), s.reference_position.size()}) {
+  for (std::size_t size :
+       {p.velocity.size(), p.radius.size(), p.id.size(), p.rolling_resistance.size(),
+        s.reference_position.size(), s.listed_radius.size()}) {
     if (size != n) throw InputError(path + ": inconsistent particle arrays; the file is damaged");
   }
   if (s.neighbors.offsets.size() != n + 1) {

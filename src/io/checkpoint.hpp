@@ -13,8 +13,9 @@ namespace clod {
 // 3: payload checksum at the end; 4: the particles' dry rolling resistance; 5: an optional
 // mechanism block (MuJoCo's state and the coupling's), so that a mechanism run can restart,
 // and mesh contact slots field by field (no padding bytes: equal states, equal files); 6: the
-// mesh candidates' own reference positions and skin.
-inline constexpr std::uint32_t kCheckpointFormat = 6;
+// mesh candidates' own reference positions and skin; 7: each particle's share of the skin
+// (its listed radius), which the rebuild criterion reads.
+inline constexpr std::uint32_t kCheckpointFormat = 7;
 
 /// Writes `state` (and the scene digest it belongs to) to `path` atomically.
 /// `scene_digest` is the digest of the scene as run; `physics_digest` that of the scene without

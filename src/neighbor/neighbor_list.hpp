@@ -16,7 +16,9 @@ namespace clod {
 
 class NeighborList {
  public:
-  /// Rebuilds the pairs closer than R_i + R_j + `extra_range` (skin + cohesive range).
+  /// Rebuilds the pairs closer than R_i + R_j + `extra_range`. The simulation passes each
+  /// particle's radius plus its share of the skin as R, and the cohesive range as the extra;
+  /// `cell_size` must be at least the largest R_i + R_j + extra_range.
   /// `old_slot[k]` is the slot particle k had when the previous list was built (or kNewSlot),
   /// so that contact history follows the particles through reordering and removal.
   void build(std::span<const Vec3> positions, std::span<const double> radius, const Domain& domain,

@@ -39,10 +39,14 @@ inline void cap_speed(Vec3& v, Vec3& w, double speed, double r) {
   if (w2 > spin * spin) w *= spin / std::sqrt(w2);
 }
 
+/// A list should last about this many steps at the speed of each particle (adaptive_skin,
+/// assign_listed_radii).
+constexpr double kListSteps = 8.0;
+
 /// The two largest of a set of values (an OpenMP reduction: the result does not depend on the
 /// order, so neither on the thread count).
 struct TopTwo {
-  double first = 0.0, second = 0.0;
+  double first = -INFINITY, second = -INFINITY;
   void add(double v) {
     if (v > first) {
       second = first;
@@ -81,7 +85,10 @@ std::size_t Simulation::add_particle(const ParticleSpec& spec) {
   wall_candidates_.push_back(walls_.size() == kMaxWallPlanes
                                  ? ~std::uint64_t{0}
                                  : (std::uint64_t{1} << walls_.size()) - 1);
-  if (initialized_) reference_position_.push_back(spec.position);  // joins at the next rebuild
+  if (initialized_) {  // joins at the next rebuild
+    reference_position_.push_back(spec.position);
+    listed_radius_.push_back(spec.radius);
+  }
   pending_insertions_ = true;
   if (energy_tracking_) {
     // An inserted particle brings its kinetic energy, and may bind to others.
@@ -118,7 +125,6 @@ double Simulation::adaptive_skin() const {
   // ceiling (a list much longer than the contacts costs more in the pair loop than it saves),
   // both fractions of the smallest radius. Measured on the funnel (docs/performance.md): a
   // fixed 0.16 mm skin rebuilt every 2.3 steps; 0.7-1.5 mm gave the shortest wall time.
-  constexpr double kListSteps = 8.0;
   const Particles& p = particles_;
   const std::size_t n = p.size();
   double v2 = 0.0;
@@ -196,7 +202,9 @@ void Simulation::rebuild(bool tools_stale) {
                        std::to_string(2.0 * cell_size) + " m); enlarge domain.min/max");
     }
   }
-  neighbors_.build(particles_.position, particles_.radius, domain_, extra, cell_size, old_slot);
+  assign_listed_radii();
+  neighbors_.build(particles_.position, listed_radius_, domain_, cohesive_gap_bound_, cell_size,
+                   old_slot);
   gravity_work_counted_ = 0.0;  // displacements count from the new reference positions
   // The tools' candidates are kept while they are complete (their own criterion, in step())
   // and every particle keeps its slot and its place: only a sort, a loss, an insertion or a
@@ -213,6 +221,28 @@ void Simulation::rebuild(bool tools_stale) {
   find_reduce_dependencies();
   mark_live_pairs();
   find_wall_candidates();
+}
+
+void Simulation::assign_listed_radii() {
+  // Each particle's share of the skin, h_i: a pair is listed within (R_i + h_i) + (R_j + h_j) +
+  // the cohesive gap. The share lasts about kListSteps steps at the particle's own speed, from
+  // half the floor up to half the skin (the fastest particle's share); a fixed skin gives every
+  // particle half of it, as a single skin did. Shares by speed keep a resting pile's list short
+  // while a few grains fall onto it: with one skin for all, those grains made every particle's
+  // list as long as theirs (docs/performance.md, "A share of the skin per particle").
+  const Particles& p = particles_;
+  const std::size_t n = p.size();
+  listed_radius_.resize(n);
+  const double highest = 0.5 * skin_;
+  const double lowest =
+      settings_.skin > 0.0 ? highest : std::min(highest, 0.5 * kSkinFloor * r_min_);
+  const double reach_per_speed = kListSteps * settings_.time_step;
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double wanted = norm(p.velocity[i]) * reach_per_speed;
+    listed_radius_[i] =
+        p.radius[i] + std::clamp(std::isfinite(wanted) ? wanted : highest, lowest, highest);
+  }
 }
 
 void Simulation::mark_live_pairs() {
@@ -593,8 +623,9 @@ void Simulation::step() {
   const std::size_t n = particles_.size();
   const Vec3 g = settings_.gravity;
   Particles& p = particles_;
-  // The two largest squared displacements since the last rebuild: a pair left out of the list
-  // can come into range only once its two particles together moved more than the skin.
+  // The two largest excesses d_i - h_i of a particle's displacement since the last rebuild over
+  // its share of the skin (assign_listed_radii): a pair left out of the list can come into range
+  // only once its two particles' excesses add up to more than zero.
   TopTwo moved;
   int too_fast = 0;
   // The largest squared displacement since the tools' candidates were searched (their own
@@ -603,6 +634,7 @@ void Simulation::step() {
   {
     ScopedPhase phase(timers_.integrate);
     const Vec3* x0 = reference_position_.data();
+    const double* listed_radius = listed_radius_.data();
     const std::vector<Vec3>& tool_reference = mesh_contacts_.reference_positions();
     const Vec3* xm = tool_reference.data();
     const std::size_t tracked = meshes_.empty() ? 0 : std::min(n, tool_reference.size());
@@ -629,7 +661,7 @@ void Simulation::step() {
       // or too fast particle keeps its last position, which the reports inspect and name.
       const bool finite = d2 <= 1e300;
       p.position[i] = finite && !fast ? x : p.position[i];
-      moved.add(finite ? d2 : 1e301);
+      moved.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
       too_fast |= fast ? 1 : 0;
       if (i < tracked) tool_moved2 = std::max(tool_moved2, finite ? norm2(x - xm[i]) : 1e301);
     }
@@ -646,7 +678,6 @@ void Simulation::step() {
     }
     tool_moved = mesh_contacts_.max_mesh_displacement(meshes_);
   }
-  const double first = std::sqrt(moved.first), second = std::sqrt(moved.second);
   // The tools' candidates are complete while a particle's displacement from where they were
   // searched plus the tool's since then stays within the skin they were searched with. They
   // are searched again on their own when only that fails, and kept by a list rebuild when it
@@ -654,7 +685,11 @@ void Simulation::step() {
   const bool tools_stale =
       n > 0 && !meshes_.empty() &&
       (!mesh_contacts_.covers(n) || tool_moved + std::sqrt(tool_moved2) > mesh_contacts_.skin());
-  if (pending_insertions_ || first + second > skin_) {
+  // The second excess counts as no less than minus the largest share, so that no particle moves
+  // more than the whole skin between rebuilds: the walls' culling counts on that
+  // (find_wall_candidates). With one particle, or shares all equal, this is the criterion of
+  // one skin for all: the two largest displacements together within the skin.
+  if (pending_insertions_ || moved.first + std::max(moved.second, -0.5 * skin_) > 0.0) {
     rebuild(tools_stale);
   } else if (tools_stale) {
     rebuild_tool_candidates();
@@ -683,6 +718,7 @@ SimulationState Simulation::save_state() const {
           v.lost,
           v.particles,
           v.reference_position,
+          v.listed_radius,
           v.listed_count,
           v.wall_history,
           {v.neighbors.offsets, v.neighbors.partner, v.neighbors.history, v.neighbors.builds},
@@ -697,6 +733,7 @@ SimulationStateView Simulation::state_view() const {
                            lost_,
                            particles_,
                            reference_position_,
+                           listed_radius_,
                            listed_count_,
                            wall_history_,
                            neighbors_.view(),
@@ -788,6 +825,7 @@ void Simulation::restore_state(SimulationState state) {
   lost_ = state.lost;
   particles_ = std::move(state.particles);
   reference_position_ = std::move(state.reference_position);
+  listed_radius_ = std::move(state.listed_radius);
   listed_count_ = state.listed_count;
   wall_history_ = std::move(state.wall_history);
   neighbors_.restore(std::move(state.neighbors));

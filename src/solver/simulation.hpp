@@ -1,6 +1,7 @@
 #pragma once
 // Simulation: the particles, what they touch, and the step that advances them.
-//   step: kick + drift -> (rebuild if a particle moved > skin/2) -> pair forces -> reduce
+//   step: kick + drift -> (rebuild once two particles may have used up their shares of the
+//         skin) -> pair forces -> reduce
 //   pair forces: one row of the half list per task, results stored per pair
 //   reduce: per particle, in a fixed order, pairs then walls, then the closing half kick
 // Three parallel loops per step: few barriers, so a busy machine slows the run gracefully.
@@ -34,6 +35,7 @@ struct SimulationState {
   std::size_t lost = 0;
   Particles particles;
   std::vector<Vec3> reference_position;
+  std::vector<double> listed_radius;  ///< per particle: its radius plus its share of the skin
   std::size_t listed_count = 0;
   std::vector<ContactHistory> wall_history;
   NeighborList::Saved neighbors;
@@ -51,6 +53,7 @@ struct SimulationStateView {
   std::size_t lost = 0;
   const Particles& particles;
   const std::vector<Vec3>& reference_position;
+  const std::vector<double>& listed_radius;
   std::size_t listed_count = 0;
   const std::vector<ContactHistory>& wall_history;
   NeighborList::SavedView neighbors;
@@ -144,6 +147,8 @@ class Simulation {
   /// The skin for the next list when the scene sets none: long enough for about eight steps
   /// at the fastest particle's speed, within [kSkinFloor, kSkinCeiling] x the smallest radius.
   double adaptive_skin() const;
+  /// Each particle's radius plus its own share of the skin, by its speed, for the next list.
+  void assign_listed_radii();
   /// Smallest particle radius, present or to come from a factory (m).
   double smallest_radius() const;
   void insert_due_particles();
@@ -200,6 +205,7 @@ class Simulation {
   std::size_t lost_ = 0;
   std::size_t tool_rebuilds_ = 0;
   std::vector<Vec3> reference_position_;      // positions at the last rebuild
+  std::vector<double> listed_radius_;         // radius + share of the skin, at the last rebuild
   std::size_t listed_count_ = 0;              // particles in the store at the last rebuild
   std::vector<ContactHistory> wall_history_;  // [particle * walls + wall]
   // Scratch of rebuild(): the non-empty wall histories, [new slot * walls + wall] and the history.

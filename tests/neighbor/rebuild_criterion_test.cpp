@@ -1,7 +1,8 @@
 // The list is rebuilt late enough to be cheap and early enough to be right: in a hot, dense gas
-// of cohesive soil spheres, at every step every pair within the contact law's range is in the
-// neighbour list (checked by brute force), with the adaptive skin and the two-largest-
-// displacements criterion; the adaptive skin is at its floor at rest and grows with the speed.
+// of cohesive soil spheres, and in a resting one that a few fast grains cross, at every step
+// every pair within the contact law's range is in the neighbour list (checked by brute force),
+// with each particle's share of the adaptive skin and the two-largest-excesses criterion; the
+// adaptive skin is at its floor at rest and grows with the speed.
 // Likewise every triangle of a moving tool within range of a particle is among its candidates,
 // when only the tool's candidates are searched again.
 #include <gtest/gtest.h>
@@ -82,6 +83,101 @@ TEST(RebuildCriterion, EveryPairInRangeIsListedAtEveryStep) {
   // 2 m/s at 20 us per step: the lists must be rebuilt, but far less often than every step.
   EXPECT_GT(sim->neighbors().builds(), 20u);
   EXPECT_LT(sim->neighbors().builds(), 300u);
+}
+
+TEST(RebuildCriterion, AFewFastGrainsLengthenOnlyTheirOwnListsAndMissNoPair) {
+  // A resting lattice of 400 cohesive spheres, 16 of them shot through it at 3 m/s: each
+  // particle's share of the skin follows its own speed, so the resting ones keep short lists
+  // while the fast ones, and those they set moving, reach far. At every step every pair in the
+  // law's range is listed (brute force), and right after each rebuild the list is much shorter
+  // than one skin for all (the fastest particle's) would have made it.
+  auto sim = gas(0.0, 9);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < 400; i += 25) {
+    const Vec3 v{u(rng), u(rng), u(rng)};
+    sim->particles().velocity[i] = v * (3.0 / norm(v));
+  }
+  const double gap = sim->materials().max_cohesive_gap(1.2e-3);
+  std::size_t checked = 0, rebuilds_seen = 0;
+  double shortest_ratio = INFINITY;
+  for (int s = 0; s < 600; ++s) {
+    const std::size_t builds = sim->neighbors().builds();
+    sim->step();
+    const Particles& p = sim->particles();
+    const NeighborList& list = sim->neighbors();
+    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
+        listed.insert({static_cast<std::uint32_t>(i), list.partner(k)});
+    std::size_t one_skin = 0;
+    const bool rebuilt = list.builds() != builds;
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+        const double touch = p.radius[i] + p.radius[j];
+        const double d2 = norm2(sim->domain().minimum_image(p.position[i] - p.position[j]));
+        const double wide = touch + sim->skin() + gap;
+        one_skin += rebuilt && d2 < wide * wide ? 1 : 0;
+        if (d2 < (touch + gap) * (touch + gap)) {
+          ASSERT_TRUE(listed.count({i, j})) << "pair " << i << "-" << j << " at step " << s;
+          ++checked;
+        }
+      }
+    if (rebuilt) {
+      ++rebuilds_seen;
+      // The list is built from the positions after this step's drift, as the count above.
+      shortest_ratio = std::min(shortest_ratio, static_cast<double>(list.pair_count()) /
+                                                    static_cast<double>(one_skin));
+    }
+  }
+  EXPECT_GT(checked, 2000u) << "the fast grains should collide often";
+  EXPECT_GT(rebuilds_seen, 5u);
+  // One skin for all lists every lattice neighbour (2.5 mm apart, within 2 mm + 0.8 mm): about
+  // three per particle. Resting particles' shares (0.08 mm each) list only the closest few.
+  EXPECT_LT(shortest_ratio, 0.5);
+}
+
+TEST(RebuildCriterion, AParticleSetMovingFromRestHasItsPartnerListedBeforeItArrives) {
+  // Spheres A and B of 1 mm rest 0.3 mm apart; a third, F, flies at 3 m/s far from both. The
+  // list is built with F's share of the skin at 0.48 mm (8 steps of 20 us at 3 m/s) and A's
+  // and B's at the floor (0.1 mm each), so A-B is not listed. Then A is set moving towards B at
+  // 2 m/s, 40 um a step: A's and B's shares together are used up after 5 steps, and the rebuild
+  // after the 6th lists A-B, 0.06 mm before they touch. A criterion that counted A's share as
+  // the fastest particle's would wait until A and F together had moved the whole skin (after
+  // the 10th step), by when A and B overlap unlisted.
+  MaterialTable table = dry_soil_and_steel();
+  SimulationSettings settings;
+  settings.time_step = 2e-5;
+  Simulation sim(std::move(table), Domain{}, {}, settings);
+  const double r = 1e-3;
+  sim.add_particle(test::sphere({0, 0, 0}, r, {}));                // A
+  sim.add_particle(test::sphere({2 * r + 0.3e-3, 0, 0}, r, {}));   // B
+  sim.add_particle(test::sphere({0, 0.05, 0}, r, {0, 3.0, 0}));    // F
+  sim.initialize();
+  ASSERT_NEAR(sim.skin(), 0.96e-3, 1e-12);
+  ASSERT_EQ(sim.neighbors().pair_count(), 0u);
+  sim.particles().velocity[0] = {2.0, 0, 0};
+  bool touched = false;
+  for (int s = 0; s < 12; ++s) {
+    sim.step();
+    const Particles& p = sim.particles();
+    // A and B may have been reordered by a sort: find them by id.
+    std::size_t a = 0, b = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.id[i] == 0) a = i;
+      if (p.id[i] == 1) b = i;
+    }
+    const NeighborList& list = sim.neighbors();
+    const std::size_t lo = std::min(a, b), hi = std::max(a, b);
+    bool listed = false;
+    for (std::size_t k = list.row_begin(lo); k < list.row_end(lo); ++k)
+      listed = listed || list.partner(k) == hi;
+    if (norm(p.position[a] - p.position[b]) < 2 * r) {
+      touched = true;
+      ASSERT_TRUE(listed) << "A and B touch unlisted at step " << s;
+    }
+  }
+  EXPECT_TRUE(touched);
 }
 
 TEST(RebuildCriterion, EveryTriangleOfAMovingToolInRangeIsACandidateAtEveryStep) {
