@@ -58,6 +58,16 @@ std::unique_ptr<Simulation> gas(double speed, std::uint64_t seed) {
   return sim;
 }
 
+/// Every (row, partner) pair of the list.
+std::set<std::pair<std::uint32_t, std::uint32_t>> listed_pairs(const NeighborList& list,
+                                                               std::size_t rows) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
+      listed.insert({static_cast<std::uint32_t>(i), list.partner(k)});
+  return listed;
+}
+
 TEST(RebuildCriterion, EveryPairInRangeIsListedAtEveryStep) {
   auto sim = gas(2.0, 5);
   const double gap = sim->materials().max_cohesive_gap(1.2e-3);
@@ -66,10 +76,7 @@ TEST(RebuildCriterion, EveryPairInRangeIsListedAtEveryStep) {
     sim->step();
     const Particles& p = sim->particles();
     const NeighborList& list = sim->neighbors();
-    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
-        listed.insert({static_cast<std::uint32_t>(i), list.partner(k)});
+    const std::set<std::pair<std::uint32_t, std::uint32_t>> listed = listed_pairs(list, p.size());
     for (std::uint32_t i = 0; i < p.size(); ++i)
       for (std::uint32_t j = i + 1; j < p.size(); ++j) {
         const double reach = p.radius[i] + p.radius[j] + gap;
@@ -106,10 +113,7 @@ TEST(RebuildCriterion, AFewFastGrainsLengthenOnlyTheirOwnListsAndMissNoPair) {
     sim->step();
     const Particles& p = sim->particles();
     const NeighborList& list = sim->neighbors();
-    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
-        listed.insert({static_cast<std::uint32_t>(i), list.partner(k)});
+    const std::set<std::pair<std::uint32_t, std::uint32_t>> listed = listed_pairs(list, p.size());
     std::size_t one_skin = 0;
     const bool rebuilt = list.builds() != builds;
     for (std::uint32_t i = 0; i < p.size(); ++i)
@@ -126,8 +130,8 @@ TEST(RebuildCriterion, AFewFastGrainsLengthenOnlyTheirOwnListsAndMissNoPair) {
     if (rebuilt) {
       ++rebuilds_seen;
       // The list is built from the positions after this step's drift, as the count above.
-      shortest_ratio = std::min(shortest_ratio, static_cast<double>(list.pair_count()) /
-                                                    static_cast<double>(one_skin));
+      shortest_ratio = std::min(
+          shortest_ratio, static_cast<double>(list.pair_count()) / static_cast<double>(one_skin));
     }
   }
   EXPECT_GT(checked, 2000u) << "the fast grains should collide often";
@@ -150,9 +154,9 @@ TEST(RebuildCriterion, AParticleSetMovingFromRestHasItsPartnerListedBeforeItArri
   settings.time_step = 2e-5;
   Simulation sim(std::move(table), Domain{}, {}, settings);
   const double r = 1e-3;
-  sim.add_particle(test::sphere({0, 0, 0}, r, {}));                // A
-  sim.add_particle(test::sphere({2 * r + 0.3e-3, 0, 0}, r, {}));   // B
-  sim.add_particle(test::sphere({0, 0.05, 0}, r, {0, 3.0, 0}));    // F
+  sim.add_particle(test::sphere({0, 0, 0}, r, {}));               // A
+  sim.add_particle(test::sphere({2 * r + 0.3e-3, 0, 0}, r, {}));  // B
+  sim.add_particle(test::sphere({0, 0.05, 0}, r, {0, 3.0, 0}));   // F
   sim.initialize();
   ASSERT_NEAR(sim.skin(), 0.96e-3, 1e-12);
   ASSERT_EQ(sim.neighbors().pair_count(), 0u);
