@@ -253,10 +253,11 @@ void Simulation::mark_live_pairs() {
 
 void Simulation::find_wall_candidates() {
   // Until the next rebuild no particle moves more than the skin from its reference position
-  // (the rebuild criterion bounds the largest displacement by the sum of the two largest), so a
-  // wall farther than r + skin + the largest cohesive gap cannot come into range; its history
-  // is empty by then (the law empties it on leaving range) and is emptied here to make sure.
-  // Culling changes nothing in the result: a wall out of range adds nothing to any sum.
+  // (the rebuild criterion keeps the largest excess d_i - h_i within the largest share, skin/2,
+  // and h_i is at most skin/2; see step()), so a wall farther than r + skin + the largest cohesive
+  // gap cannot come into range; its history is empty by then (the law empties it on leaving range)
+  // and is emptied here to make sure. Culling changes nothing in the result: a wall out of range
+  // adds nothing to any sum.
   const std::size_t n = particles_.size();
   const std::size_t walls = walls_.size();
   wall_candidates_.assign(n, 0);
