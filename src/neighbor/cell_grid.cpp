@@ -1,6 +1,7 @@
 #include "neighbor/cell_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace clod {
@@ -22,11 +23,12 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     }
     first = false;
   }
-  // Keep the cell count bounded even when a few particles fly far. The bound must not bite in
+  trim_far_tails(positions, domain, min_cell_size, lo, hi);
+  // Keep the cell count bounded even when many particles spread far. The bound must not bite in
   // ordinary scenes: a funnel's particles span a tall, mostly empty box (300,000 cells of the
   // contact range for 5,000 particles), and cells grown to fit 8 per particle held ~90 particles
   // each in the pile below, so the search tested ~2,500 candidates per particle. Up to 2^21
-  // cells (8 MiB, cleared in well under a millisecond) are always allowed.
+  // cells (8 MiB) are always allowed.
   double size = min_cell_size;
   const double max_cells = std::max(8.0 * static_cast<double>(n) + 1000.0, 2097152.0);
   for (;;) {
@@ -74,8 +76,12 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
-      c[a] = std::clamp(static_cast<int>((positions[i][a] - origin_[a]) * inv_size_[a]), 0,
-                        dims_[a] - 1);
+      // Clamped before the conversion: a particle beyond a trimmed box (or far beyond it) goes
+      // into the border cell on its side. Any two particles closer than a cell then still lie in
+      // the same or adjacent cells, which is all the search needs.
+      const double u = (positions[i][a] - origin_[a]) * inv_size_[a];
+      const double top = dims_[a] - 1;
+      c[a] = static_cast<int>(u > 0.0 ? (u < top ? u : top) : 0.0);
     }
     const auto cell = static_cast<std::uint32_t>((c[a2] * dims_[a1] + c[a1]) * dims_[a0] + c[a0]);
     cell_of_[i] = cell;
@@ -87,6 +93,53 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     sorted_[cell_start_[cell_of_[i] + 1]++] = static_cast<std::uint32_t>(i);
   }
   cell_start_.pop_back();  // cells + 1 entries: cell c spans [start[c], start[c + 1])
+}
+
+void CellGrid::trim_far_tails(std::span<const Vec3> positions, const Domain& domain,
+                              double cell_size, Vec3& lo, Vec3& hi) {
+  // A few grains far from the rest (one rolled away across a plate, one about to leave the
+  // domain) stretch the particles' box: in a funnel 20 strays made it 1.3 million cells for
+  // 18,000 particles, and clearing and summing that many cells was a sixth of each rebuild.
+  // When the box would hold more than 16 cells per particle, each open axis loses the tails
+  // that hold at most 1/256 of the particles (64 at most), if that halves the cells at least;
+  // the grid spans the rest, and the strays are binned in its border cells (build()). Dense
+  // scenes never reach the threshold.
+  const std::size_t n = positions.size();
+  const std::size_t tail = std::min<std::size_t>(64, n / 256);
+  if (tail == 0) return;
+  const auto cells_of = [&](const Vec3& a, const Vec3& b) {
+    double total = 1.0;
+    for (int k = 0; k < 3; ++k) total *= std::floor((b[k] - a[k]) / cell_size) + 1.0;
+    return total;
+  };
+  const double budget = 16.0 * static_cast<double>(n) + 4096.0;
+  if (!(cells_of(lo, hi) > budget)) return;
+  constexpr std::size_t kBins = 1024;
+  std::array<std::size_t, kBins> count{};
+  Vec3 trimmed_lo = lo, trimmed_hi = hi;
+  for (int a = 0; a < 3; ++a) {
+    if (domain.periodic[a] || !(hi[a] > lo[a])) continue;
+    count.fill(0);
+    const double per_bin = kBins / (hi[a] - lo[a]);
+    for (const Vec3& x : positions) {
+      const double u = (x[a] - lo[a]) * per_bin;
+      ++count[static_cast<std::size_t>(u > 0.0 ? (u < kBins - 1.0 ? u : kBins - 1.0) : 0.0)];
+    }
+    // The first and last bins after which more than `tail` particles have been passed.
+    std::size_t first = 0, passed = count[0];
+    while (first + 1 < kBins && passed <= tail) passed += count[++first];
+    std::size_t last = kBins - 1;
+    passed = count[last];
+    while (last > first && passed <= tail) passed += count[--last];
+    const double bin = (hi[a] - lo[a]) / kBins;
+    trimmed_lo[a] = lo[a] + static_cast<double>(first) * bin;
+    trimmed_hi[a] =
+        std::max(trimmed_lo[a], std::min(hi[a], lo[a] + static_cast<double>(last + 1) * bin));
+  }
+  // Only strays are left out: a sparse but even cloud loses a sliver, and keeps its box.
+  if (cells_of(trimmed_lo, trimmed_hi) > 0.5 * cells_of(lo, hi)) return;
+  lo = trimmed_lo;
+  hi = trimmed_hi;
 }
 
 void CellGrid::neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const {

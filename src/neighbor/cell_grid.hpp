@@ -82,6 +82,10 @@ class CellGrid {
   }
 
  private:
+  /// Narrows the open axes of [lo, hi] to leave out a few far particles (see there).
+  static void trim_far_tails(std::span<const Vec3> positions, const Domain& domain,
+                             double cell_size, Vec3& lo, Vec3& hi);
+
   std::array<int, 3> dims_{1, 1, 1};
   std::array<int, 3> axes_{0, 1, 2};  // fastest to slowest, for the cell numbers
   std::array<bool, 3> periodic_{};

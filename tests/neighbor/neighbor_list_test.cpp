@@ -112,6 +112,55 @@ TEST(NeighborList, ThinPeriodicBoxWithFewCellsHasNoDuplicatePairs) {
   EXPECT_EQ(listed(list, c.x.size()), brute_force(c, d, 0.2e-3));
 }
 
+// A dense cloud and a few far strays, some of them in touching pairs, one pair straddling the
+// cloud's edge: the grid spans the cloud (its cell count that of the cloud's box, not of the
+// strays' 0.6 m), the strays are binned in its border cells, and the list is still exactly the
+// pairs in range. Two clusters far apart are not strays: each holds more than 1/256 of the
+// particles, so the grid spans both (with larger cells) and again finds every pair.
+TEST(NeighborList, FarStraysAreBinnedAtTheBorderAndKeepTheirPairs) {
+  Domain d;  // unbounded, open
+  Domain core;
+  core.min = {0, 0, 0};
+  core.max = {0.02, 0.012, 0.015};
+  Cloud c = random_cloud(4000, core, 11);
+  const double extra = 0.3e-3, cell = 2 * 1.2e-3 + extra;
+  const std::array<Vec3, 8> far{Vec3{0.3, 0.006, 0.007}, Vec3{-0.3, 0.006, 0.007},
+                                Vec3{0.01, 0.25, 0.007}, Vec3{0.01, -0.28, 0.007},
+                                Vec3{0.01, 0.006, 0.31}, Vec3{0.01, 0.006, -0.29},
+                                Vec3{0.3, 0.25, 0.31},   Vec3{0.3, 0.0061, 0.0072}};
+  for (const Vec3& x : far) {  // a touching pair at each place
+    c.x.push_back(x);
+    c.x.push_back(x + Vec3{1.9e-3, 0.3e-3, -0.2e-3});
+    c.r.push_back(1.0e-3);
+    c.r.push_back(1.0e-3);
+  }
+  // A pair straddling the cloud's +x face: one inside the box, one 1.5 mm beyond it.
+  c.x.push_back({0.0199, 0.003, 0.003});
+  c.x.push_back({0.0215, 0.003, 0.003});
+  c.r.push_back(1.0e-3);
+  c.r.push_back(1.0e-3);
+  NeighborList list;
+  list.build(c.x, c.r, d, extra, cell, {});
+  const auto expected = brute_force(c, d, extra);
+  EXPECT_EQ(listed(list, c.x.size()), expected);
+  for (std::size_t k = 0; k < far.size(); ++k) {
+    const auto i = static_cast<std::uint32_t>(4000 + 2 * k);
+    EXPECT_TRUE(expected.contains({i, i + 1})) << "stray pair " << k;
+  }
+  // The cloud's box in cells of `cell`, with a margin of two per axis for the strays' tails.
+  EXPECT_LT(list.grid().cell_count(), 11u * 7u * 9u * 8u);
+
+  // Two clusters of 2,000, 0.4 m apart: no trimming, every pair found.
+  Cloud two = random_cloud(2000, core, 12);
+  const Cloud other = random_cloud(2000, core, 13);
+  for (std::size_t i = 0; i < other.x.size(); ++i) {
+    two.x.push_back(other.x[i] + Vec3{0.4, 0.0, 0.1});
+    two.r.push_back(other.r[i]);
+  }
+  list.build(two.x, two.r, d, extra, cell, {});
+  EXPECT_EQ(listed(list, two.x.size()), brute_force(two, d, extra));
+}
+
 TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   Domain d;
   const Cloud c = random_cloud(500, {true, {0, 0, 0}, {0.01, 0.01, 0.01}, {}}, 11);
