@@ -30,6 +30,11 @@ struct MeshBody {
   Pose pose;
   BodyVelocity velocity;
   std::vector<Vec3> world;  ///< world positions of local.vertices
+  /// Unit normal of each triangle's plane in the world (zero for a degenerate triangle). A point
+  /// farther from a triangle's plane than some distance is farther from the triangle too: the
+  /// contact search rejects most candidate triangles on that alone, before it looks for the
+  /// closest point (docs/performance.md, "Triangles rejected by their plane").
+  std::vector<Vec3> world_normal;
 
   bool moves() const { return driven || motion.kind != PrescribedMotion::Kind::kFixed; }
   Vec3 reference_point() const {
@@ -57,6 +62,12 @@ struct MeshBody {
     world.resize(local.vertices.size());
     for (std::size_t v = 0; v < world.size(); ++v) {
       world[v] = pose.position + rotate(pose.orientation, local.vertices[v]);
+    }
+    world_normal.resize(local.triangles.size());
+    for (std::size_t k = 0; k < world_normal.size(); ++k) {
+      const TriangleIndices& tri = local.triangles[k];
+      const Vec3& a = world[tri[0]];
+      world_normal[k] = normalized_or_zero(cross(world[tri[1]] - a, world[tri[2]] - a));
     }
   }
 

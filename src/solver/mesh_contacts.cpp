@@ -188,6 +188,7 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
       const std::int64_t c = grid.cell_of(x);
       if (c >= 0) {
         const double r = p.radius[i] + extra_range;
+        const double plane_reach = r * (1.0 + 1e-9);
         for (std::uint32_t k = grid.start[static_cast<std::size_t>(c)];
              k < grid.start[static_cast<std::size_t>(c) + 1]; ++k) {
           const std::uint64_t code = grid.items[k];
@@ -195,6 +196,8 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
           const auto t = static_cast<std::uint32_t>(code & 0xffffffffu);
           const MeshBody& body = meshes[m];
           const TriangleIndices& tri = body.local.triangles[t];
+          // Rejected by its plane first, as in evaluate().
+          if (std::fabs(dot(body.world_normal[t], x - body.world[tri[0]])) > plane_reach) continue;
           const ClosestPoint cp = closest_point_on_triangle(x, body.world[tri[0]],
                                                             body.world[tri[1]], body.world[tri[2]]);
           if (norm2(x - cp.point) < r * r) out.push_back(code);
@@ -317,9 +320,18 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
   // Vec3s initialise themselves), 1.8 kB for every particle with candidate triangles.
   static thread_local Candidate found[kMaxCandidates];
   int count = 0;
+  // Beyond this from a triangle's plane, a particle is out of its reach: the margin (far above
+  // the rounding of the plane distance) keeps every triangle the closest point would accept.
+  const double plane_reach = reach * (1.0 + 1e-9);
   for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
     const MeshBody& body = meshes[candidate_mesh_[k]];
     const TriangleIndices& tri = body.local.triangles[candidate_triangle_[k]];
+    // Seven in ten candidates of a particle by a funnel's wall lie on the wall's other facets,
+    // away from their planes (docs/performance.md, "Triangles rejected by their plane").
+    if (std::fabs(dot(body.world_normal[candidate_triangle_[k]], x - body.world[tri[0]])) >
+        plane_reach) {
+      continue;
+    }
     const ClosestPoint cp =
         closest_point_on_triangle(x, body.world[tri[0]], body.world[tri[1]], body.world[tri[2]]);
     const double d2 = norm2(x - cp.point);
