@@ -5,6 +5,7 @@
 #   env: CODES="clod lig lmp"  NS="10000 50000 200000"  NPS="1 2"  NBENCH=2000  NWARM=1000
 #        CLOD=(built here)  PEERS=../shared/peers  WORK=bench/work  SETTLE_THREADS=$(nproc)
 #        BED=own (each code settles its own bed) | lig (every code runs the bed LIGGGHTS settled)
+#        REPEAT=1 (bench: each run this many times, the codes taking turns; the fastest is kept)
 # Clod is timed as built for this CPU: unless CLOD names a binary, the script builds one with
 # -march=native (-DCLOD_NATIVE=ON, which a plain build leaves off) in build-native/.
 # Everything is written under $WORK/settle (git-ignored); the table also goes to
@@ -25,6 +26,7 @@ NPS="${NPS:-1 2}"
 NBENCH="${NBENCH:-2000}"; NWARM="${NWARM:-1000}"
 SETTLE_THREADS="${SETTLE_THREADS:-$(nproc)}"
 BED="${BED:-own}"
+REPEAT="${REPEAT:-1}"
 PY=/usr/bin/python3
 MPI="mpirun --allow-run-as-root --bind-to core"
 declare -A EXE=([lig]=liggghts [lmp]=lmp) EXT=([lig]=liggghts [lmp]=lammps)
@@ -76,6 +78,31 @@ mkdir -p "$W" "$WORK/common"
 cd "$W"
 box() { sed -n 's/^box: //p' "$1"; }          # xlo xhi ylo yhi zlo zhi of a converter log
 ok() { grep -q "^\s*Loop time of" "$1" 2>/dev/null; }
+# Timed wall seconds of a bench run (empty if it has none): Clod's run.json, a peer's Loop time.
+timed() {
+  if [ -f "clod_bench_$1/run.json" ]; then
+    $PY -c "import json,sys; print(json.load(open(sys.argv[1]))['timing']['timed_seconds'])" \
+      "clod_bench_$1/run.json" 2>/dev/null
+  else
+    sed -n 's/^\s*Loop time of \([0-9.eE+-]*\).*/\1/p' "log.bench.$1" 2>/dev/null | tail -1
+  fi
+}
+# After round $2 of bench run $1: keep its files if it is the fastest so far, else put back the best.
+keep_fastest() {
+  local tag=$1 rep=$2 now best
+  now=$(timed "$tag"); best=$(cat "best/$tag/timed" 2>/dev/null || true)
+  if [ "$rep" = 1 ] || [ -z "$best" ] || { [ -n "$now" ] && $PY -c "import sys; sys.exit(not float(sys.argv[1]) < float(sys.argv[2]))" "$now" "$best"; }; then
+    rm -rf "best/$tag" && mkdir -p "best/$tag"
+    cp -r mem.$tag.r*.txt log.bench.$tag "best/$tag/" 2>/dev/null
+    [ -d clod_bench_$tag ] && cp -r clod_bench_$tag "best/$tag/"
+    echo "${now:-}" > "best/$tag/timed"
+  else
+    rm -rf mem.$tag.r*.txt log.bench.$tag clod_bench_$tag
+    cp -r best/$tag/mem.$tag.r*.txt best/$tag/log.bench.$tag . 2>/dev/null
+    [ -d best/$tag/clod_bench_$tag ] && cp -r best/$tag/clod_bench_$tag .
+  fi
+  echo "  $tag round $rep: ${now:-?} s (fastest so far: $(cat best/$tag/timed))"
+}
 
 for st in $STAGES; do
   case $st in
@@ -124,10 +151,14 @@ for st in $STAGES; do
       fi
     done; done ;;
   bench)   # NWARM untimed + NBENCH timed steps at each N and core count; peak RSS by /usr/bin/time
-    for c in $codes; do for N in $NS; do for np in $NPS; do
+    # REPEAT > 1: rounds in which every (N, cores) runs each code in turn, so that the codes see
+    # the same minutes of a machine whose speed drifts; each keeps its fastest round (its files
+    # are set aside in best/ and put back if a later round is slower).
+    for rep in $(seq 1 "$REPEAT"); do
+    for N in $NS; do for np in $NPS; do for c in $codes; do
       tag=$c.$N.np$np
-      echo "bench $tag"
-      rm -f mem.$tag.r*.txt log.bench.$tag
+      echo "bench $tag${REPEAT:+ (round $rep of $REPEAT)}"
+      rm -rf mem.$tag.r*.txt log.bench.$tag clod_bench_$tag
       if [ "$c" = clod ]; then
         b=($(box init_10000.box))
         end=$($PY -c "print(($NWARM + $NBENCH) * 1e-5)")
@@ -136,7 +167,6 @@ for st in $STAGES; do
           b=($(box settled_clod_$N.box))
           max="[${b[1]},${b[3]},${b[5]}]"
         fi
-        rm -rf clod_bench_$tag
         OMP_NUM_THREADS=$np OMP_PLACES=cores OMP_PROC_BIND=close \
           /usr/bin/time -v -o mem.$tag.r0.txt "$CLOD" run "$BENCH/settle/bench.yaml" --out clod_bench_$tag \
             --threads $np --quiet --warmup-steps $NWARM \
@@ -150,7 +180,8 @@ for st in $STAGES; do
             || echo "bench $tag FAILED: see $W/log.bench.$tag"
         ok log.bench.$tag || echo "bench $tag: no timing in $W/log.bench.$tag"
       fi
-    done; done; done ;;
+      [ "$REPEAT" -gt 1 ] && keep_fastest "$tag" "$rep"
+    done; done; done; done ;;
   table)   $PY "$BENCH/tools/settle_table.py" "$W" | tee results_settle.md ;;
   *) die "unknown stage '$st' (use init settle tile bench table)" ;;
   esac
