@@ -98,7 +98,7 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
 void CellGrid::trim_far_tails(std::span<const Vec3> positions, const Domain& domain,
                               double cell_size, Vec3& lo, Vec3& hi) {
   // A few grains far from the rest (one rolled away across a plate, one about to leave the
-  // domain) stretch the particles' box: in a funnel 20 strays made it 1.3 million cells for
+  // domain) stretch the particles' box: in a funnel a few strays made it 1.3 million cells for
   // 18,000 particles, and clearing and summing that many cells was a sixth of each rebuild.
   // When the box would hold more than 16 cells per particle, each open axis loses the tails
   // that hold at most 1/256 of the particles (64 at most), if that halves the cells at least;
