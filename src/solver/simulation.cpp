@@ -321,13 +321,19 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   const std::size_t n = particles_.size();
   const std::size_t pair_blocks = pair_shares_.blocks();
   const std::size_t blocks = reduce_blocks(n);
-  // Runs of consecutive blocks per task, about eight per thread: a pair writes its share's
+  // Runs of consecutive blocks per task, up to eight per thread: a pair writes its share's
   // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
   // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
   // thread still even out the load of a flow whose blocks hold very different numbers of pairs.
-  // Blocks stay the unit of the results, so they do not depend on the thread count.
+  // A run is at least three blocks long where there are few (a funnel's 18,000 particles are 18
+  // blocks): a run's first block waits for reduce_forces() (its partners' shares come from the
+  // run before), the others are reduced on the way, in the cache; runs of one block each left
+  // the whole reduce to reduce_forces(), 10 % of a funnel's flow on 2 threads. Blocks stay the
+  // unit of the results, so they do not depend on the thread count or the runs.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
-  const std::size_t run = std::max<std::size_t>(1, blocks / (8 * threads));
+  const std::size_t runs_per_thread = std::clamp<std::size_t>(blocks / (3 * threads), 1, 8);
+  const std::size_t run = std::max<std::size_t>(
+      1, (blocks + runs_per_thread * threads - 1) / (runs_per_thread * threads));
   const std::size_t runs = (blocks + run - 1) / run;
   reduce_done_.assign(blocks, 0);
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
