@@ -27,6 +27,16 @@ bool feature_on_triangle(const TriangleMesh& mesh, const Candidate& c, std::uint
   return has(own[static_cast<std::size_t>(k)]) && has(own[static_cast<std::size_t>((k + 1) % 3)]);
 }
 
+/// Whether x is farther than `reach` from the plane of triangle t of `body`, and so from the
+/// triangle: most candidates of a particle by a funnel's wall are rejected on this alone, before
+/// the closest point is sought (docs/performance.md, "Triangles rejected by their plane"). The
+/// margin, far above the rounding of the plane distance, keeps every triangle that the closest
+/// point would accept.
+bool beyond_plane(const MeshBody& body, std::uint32_t t, const Vec3& x, double reach) {
+  const Vec3& corner = body.world[body.local.triangles[t][0]];
+  return std::fabs(dot(body.world_normal[t], x - corner)) > reach * (1.0 + 1e-9);
+}
+
 }  // namespace
 
 std::int64_t MeshContacts::TriangleGrid::cell_of(const Vec3& x) const {
@@ -188,7 +198,6 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
       const std::int64_t c = grid.cell_of(x);
       if (c >= 0) {
         const double r = p.radius[i] + extra_range;
-        const double plane_reach = r * (1.0 + 1e-9);
         for (std::uint32_t k = grid.start[static_cast<std::size_t>(c)];
              k < grid.start[static_cast<std::size_t>(c) + 1]; ++k) {
           const std::uint64_t code = grid.items[k];
@@ -196,8 +205,7 @@ void MeshContacts::build(const Particles& p, const std::vector<MeshBody>& meshes
           const auto t = static_cast<std::uint32_t>(code & 0xffffffffu);
           const MeshBody& body = meshes[m];
           const TriangleIndices& tri = body.local.triangles[t];
-          // Rejected by its plane first, as in evaluate().
-          if (std::fabs(dot(body.world_normal[t], x - body.world[tri[0]])) > plane_reach) continue;
+          if (beyond_plane(body, t, x, r)) continue;
           const ClosestPoint cp = closest_point_on_triangle(x, body.world[tri[0]],
                                                             body.world[tri[1]], body.world[tri[2]]);
           if (norm2(x - cp.point) < r * r) out.push_back(code);
@@ -320,18 +328,12 @@ MeshContactResult MeshContacts::evaluate(std::size_t i, const Particles& p,
   // Vec3s initialise themselves), 1.8 kB for every particle with candidate triangles.
   static thread_local Candidate found[kMaxCandidates];
   int count = 0;
-  // Beyond this from a triangle's plane, a particle is out of its reach: the margin (far above
-  // the rounding of the plane distance) keeps every triangle the closest point would accept.
-  const double plane_reach = reach * (1.0 + 1e-9);
   for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
     const MeshBody& body = meshes[candidate_mesh_[k]];
     const TriangleIndices& tri = body.local.triangles[candidate_triangle_[k]];
     // Seven in ten candidates of a particle by a funnel's wall lie on the wall's other facets,
-    // away from their planes (docs/performance.md, "Triangles rejected by their plane").
-    if (std::fabs(dot(body.world_normal[candidate_triangle_[k]], x - body.world[tri[0]])) >
-        plane_reach) {
-      continue;
-    }
+    // away from their planes.
+    if (beyond_plane(body, candidate_triangle_[k], x, reach)) continue;
     const ClosestPoint cp =
         closest_point_on_triangle(x, body.world[tri[0]], body.world[tri[1]], body.world[tri[2]]);
     const double d2 = norm2(x - cp.point);
