@@ -10,6 +10,7 @@ add_library(clod_engine STATIC
   contact/material_table.cpp
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
+  neighbor/pair_history.cpp
   solver/simulation.cpp
   solver/initial_state.cpp
   solver/simulation_checks.cpp

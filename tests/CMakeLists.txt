@@ -39,6 +39,7 @@ clod_test(motion_tests
 clod_test(neighbor_tests
   neighbor/cell_grid_test.cpp
   neighbor/neighbor_list_test.cpp
+  neighbor/pair_history_test.cpp
   neighbor/rebuild_criterion_test.cpp
 )
 clod_test(solver_tests

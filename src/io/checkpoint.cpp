@@ -1,7 +1,10 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -30,7 +33,13 @@ class Writer {
   template <class T>
   void vector(const std::vector<T>& v) {
     value(static_cast<std::uint64_t>(v.size()));
-    bytes({reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)});
+    elements(std::span<const T>(v));
+  }
+  /// The elements alone, without their count.
+  template <class T>
+  void elements(std::span<const T> v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes({reinterpret_cast<const char*>(v.data()), v.size_bytes()});
   }
   void text(const std::string& s) {
     value(static_cast<std::uint64_t>(s.size()));
@@ -101,6 +110,24 @@ void write_vec3(Writer& w, const Vec3& v) {
 Vec3 read_vec3(Reader& r) {
   const double x = r.value<double>(), y = r.value<double>(), z = r.value<double>();
   return {x, y, z};
+}
+
+// A list's history, whole entries as in a std::vector<ContactHistory>: the same bytes from a
+// saved state and from the live list, which keeps its fields apart (PairHistory), unpacked a
+// chunk at a time so that the live state is not copied whole.
+void write_pair_history(Writer& w, const std::vector<ContactHistory>& history) {
+  w.vector(history);
+}
+
+void write_pair_history(Writer& w, const PairHistory& history) {
+  w.value(static_cast<std::uint64_t>(history.size()));
+  std::array<ContactHistory, 1024> chunk;
+  for (std::size_t first = 0; first < history.size(); first += chunk.size()) {
+    const std::span<ContactHistory> part(chunk.data(),
+                                         std::min(chunk.size(), history.size() - first));
+    history.unpack(first, part);
+    w.elements(std::span<const ContactHistory>(part));
+  }
 }
 
 // MeshContactSlot has 4 padding bytes after its mesh index, which hold whatever the memory
@@ -242,7 +269,7 @@ void write_state(const std::string& path, const State& s, const std::string& dig
   w.vector(s.wall_history);
   w.vector(s.neighbors.offsets);
   w.vector(s.neighbors.partner);
-  w.vector(s.neighbors.history);
+  write_pair_history(w, s.neighbors.history);
   w.value(static_cast<std::uint64_t>(s.neighbors.builds));
   w.value(static_cast<std::uint64_t>(s.factories.size()));
   for (const std::string& f : s.factories) w.text(f);

@@ -3,22 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "neighbor/regrow.hpp"
+
 namespace clod {
 
 namespace {
-
-/// Resizes a buffer whose contents are about to be overwritten. When it must grow, the old
-/// storage is released before the new is touched (a plain resize copies the old into the new,
-/// and holds both: the peak memory of a long run), and it grows by a quarter more than asked,
-/// so that a slowly densifying bed does not reallocate at every build.
-template <class T>
-void regrow(std::vector<T>& v, std::size_t size) {
-  if (size > v.capacity()) {
-    v.clear();
-    v.reserve(size + size / 4);
-  }
-  v.resize(size);
-}
 
 /// Writes every partner j > i within range of particle i at out[count...], in stencil order,
 /// and advances count. `out` only grows (its size is a capacity; count is the length), so that
@@ -98,7 +87,7 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   if (have_old) keep_touched_history();
 
   regrow(partner_, offsets[n]);
-  regrow(history_, offsets[n]);
+  history_.resize_for_overwrite(offsets[n]);
 #pragma omp parallel for schedule(dynamic, 1) if (n > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::vector<std::uint32_t>& found = block_partners_[b];
@@ -110,14 +99,15 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
     for (std::size_t i = b * kRowBlock; i < end; ++i) {
       const std::size_t oi = have_old ? old_slot[i] : kNewSlot;
       for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        history_[k] = ContactHistory{};
+        history_.clear(k);
         if (oi == kNewSlot) continue;
         const std::size_t oj = old_slot[partner_[k]];
         if (oj == kNewSlot) continue;
         const std::size_t lo = std::min(oi, oj), hi = std::max(oi, oj);
         for (std::size_t q = kept_offsets_[lo]; q < kept_offsets_[lo + 1]; ++q) {
           if (kept_partner_[q] == hi) {
-            history_[k] = oi == lo ? kept(q) : swapped(kept(q));
+            const ContactHistory h = kept_history_.get(q);
+            history_.set(k, oi == lo ? h : swapped(h));
             break;
           }
         }
@@ -130,57 +120,26 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   ++builds_;
 }
 
-namespace {
-
-// Whether an entry fits NeighborList::CompactHistory exactly (see there).
-bool fits_compact(const ContactHistory& h) {
-  return h.rolling.x == 0.0 && h.rolling.y == 0.0 && h.rolling.z == 0.0 &&
-         (h.bonded == 0.0 || h.bonded == 1.0) && !std::signbit(h.jkr_root);
-}
-
-}  // namespace
-
-NeighborList::CompactHistory NeighborList::CompactHistory::pack(const ContactHistory& h) {
-  return {h.tangential, std::copysign(h.jkr_root, h.bonded != 0.0 ? -1.0 : 1.0)};
-}
-
-ContactHistory NeighborList::CompactHistory::unpack() const {
-  return {tangential, Vec3{}, std::signbit(signed_root) ? 1.0 : 0.0, std::fabs(signed_root)};
-}
-
-ContactHistory NeighborList::kept(std::size_t q) const {
-  return kept_compact_ ? kept_compact_history_[q].unpack() : kept_history_[q];
-}
-
 void NeighborList::keep_touched_history() {
   const std::size_t rows = offsets_.size() - 1;
   const std::size_t blocks = (rows + kRowBlock - 1) / kRowBlock;
   // Count per block, then fill each block's part: the table is the same whatever the threads.
   kept_block_start_.assign(blocks + 1, 0);
-  int all_fit = 1;
-#pragma omp parallel for schedule(static) reduction(& : all_fit) if (rows > 2048)
+#pragma omp parallel for schedule(static) if (rows > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
     std::size_t count = 0;
     const std::size_t end = offsets_[std::min(rows, (b + 1) * kRowBlock)];
     for (std::size_t q = offsets_[b * kRowBlock]; q < end; ++q) {
-      if (is_empty(history_[q])) continue;
-      ++count;
-      all_fit &= fits_compact(history_[q]) ? 1 : 0;
+      count += history_.empty_at(q) ? 0 : 1;
     }
     kept_block_start_[b + 1] = count;
   }
   for (std::size_t b = 0; b < blocks; ++b) kept_block_start_[b + 1] += kept_block_start_[b];
-  kept_compact_ = all_fit != 0;
   kept_offsets_.resize(rows + 1);
   regrow(kept_partner_, kept_block_start_[blocks]);
-  // Only one form holds entries; the other gives its storage back.
-  if (kept_compact_) {
-    std::vector<ContactHistory>().swap(kept_history_);
-    regrow(kept_compact_history_, kept_block_start_[blocks]);
-  } else {
-    std::vector<CompactHistory>().swap(kept_compact_history_);
-    regrow(kept_history_, kept_block_start_[blocks]);
-  }
+  // Switched on here, before the parallel fill, so that no set() below allocates.
+  if (history_.keeps_rolling_springs()) kept_history_.keep_rolling_springs();
+  kept_history_.resize_for_overwrite(kept_block_start_[blocks]);
   kept_offsets_[0] = 0;
 #pragma omp parallel for schedule(static) if (rows > 2048)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -188,14 +147,9 @@ void NeighborList::keep_touched_history() {
     const std::size_t end = std::min(rows, (b + 1) * kRowBlock);
     for (std::size_t i = b * kRowBlock; i < end; ++i) {
       for (std::size_t q = offsets_[i]; q < offsets_[i + 1]; ++q) {
-        const ContactHistory& h = history_[q];
-        if (is_empty(h)) continue;
+        if (history_.empty_at(q)) continue;
         kept_partner_[out] = partner_[q];
-        if (kept_compact_) {
-          kept_compact_history_[out] = CompactHistory::pack(h);
-        } else {
-          kept_history_[out] = h;
-        }
+        kept_history_.set(out, history_.get(q));
         ++out;
       }
       kept_offsets_[i + 1] = out;
@@ -206,7 +160,7 @@ void NeighborList::keep_touched_history() {
 void NeighborList::restore(Saved saved) {
   offsets_ = std::move(saved.offsets);
   partner_ = std::move(saved.partner);
-  history_ = std::move(saved.history);
+  history_.assign(saved.history);
   builds_ = saved.builds;
   build_incoming(offsets_.empty() ? 0 : offsets_.size() - 1);
 }

@@ -11,6 +11,7 @@
 #include "math/vec3.hpp"
 #include "neighbor/cell_grid.hpp"
 #include "neighbor/domain.hpp"
+#include "neighbor/pair_history.hpp"
 
 namespace clod {
 
@@ -33,12 +34,12 @@ class NeighborList {
     std::vector<ContactHistory> history;
     std::size_t builds = 0;
   };
-  Saved save() const { return {offsets_, partner_, history_, builds_}; }
+  Saved save() const { return {offsets_, partner_, history_.unpacked(), builds_}; }
   /// The same, in place (no copies), valid until the next build.
   struct SavedView {
     const std::vector<std::size_t>& offsets;
     const std::vector<std::uint32_t>& partner;
-    const std::vector<ContactHistory>& history;
+    const PairHistory& history;
     std::size_t builds = 0;
   };
   SavedView view() const { return {offsets_, partner_, history_, builds_}; }
@@ -58,8 +59,8 @@ class NeighborList {
   std::size_t incoming_begin(std::size_t j) const { return incoming_offsets_[j]; }
   std::size_t incoming_end(std::size_t j) const { return incoming_offsets_[j + 1]; }
   std::uint32_t incoming_slot(std::size_t pair) const { return incoming_slot_[pair]; }
-  std::vector<ContactHistory>& history() { return history_; }
-  const std::vector<ContactHistory>& history() const { return history_; }
+  PairHistory& history() { return history_; }
+  const PairHistory& history() const { return history_; }
   const CellGrid& grid() const { return grid_; }
   std::size_t builds() const { return builds_; }
 
@@ -68,7 +69,7 @@ class NeighborList {
   CellGrid grid_;
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> partner_;
-  std::vector<ContactHistory> history_;
+  PairHistory history_;
   std::vector<std::size_t> incoming_offsets_{0};
   std::vector<std::uint32_t> incoming_slot_;  // per pair: its slot in the transposed index
   std::size_t builds_ = 0;
@@ -76,27 +77,13 @@ class NeighborList {
   std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse
   /// Copies the non-empty history entries of the current list into kept_* (by row).
   void keep_touched_history();
-  /// The kept history of entry q, as the pair (lo, hi) of old slots saw it.
-  ContactHistory kept(std::size_t q) const;
   std::vector<std::size_t> spare_offsets_;  // the next build's row offsets (capacity kept)
   // The previous list's non-empty history during a build, in CSR form by its rows.
   std::vector<std::size_t> kept_block_start_;
   std::vector<std::size_t> kept_offsets_;
   std::vector<std::uint32_t> kept_partner_;
-  // In one of two forms. The soil's models leave the rolling spring empty and the flag 0 or 1,
-  // and the JKR root is never negative, so the flag can ride in the root's sign bit: 32 B an
-  // entry instead of 64 (10 MiB at 200k, in the peak of every rebuild). Any entry that does not
-  // fit (an EPSD spring, a negative zero) makes the build keep them all whole.
-  struct CompactHistory {
-    Vec3 tangential;
-    double signed_root;  // jkr_root, negative (sign bit set) when bonded
-
-    static CompactHistory pack(const ContactHistory& h);  // h must fit (fits_compact)
-    ContactHistory unpack() const;
-  };
-  bool kept_compact_ = true;
-  std::vector<CompactHistory> kept_compact_history_;
-  std::vector<ContactHistory> kept_history_;
+  // The same fields as the list's own history (rolling springs kept if it keeps them).
+  PairHistory kept_history_;
 };
 
 }  // namespace clod

@@ -75,6 +75,15 @@ Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<Plane
                      " wall planes, Clod handles at most " + std::to_string(kMaxWallPlanes) +
                      "; describe the others as a mesh (a box is one mesh of 12 triangles)");
   }
+  // The pair loop may store EPSD rolling springs from several threads: their storage must
+  // exist before (PairHistory::set allocates it otherwise).
+  for (int a = 0; a < materials_.size(); ++a) {
+    for (int b = 0; b < materials_.size(); ++b) {
+      if (materials_.pair(a, b).rolling == RollingModel::kEpsd) {
+        neighbors_.history().keep_rolling_springs();
+      }
+    }
+  }
 }
 
 std::size_t Simulation::add_particle(const ParticleSpec& spec) {
@@ -246,9 +255,9 @@ void Simulation::assign_listed_radii() {
 }
 
 void Simulation::mark_live_pairs() {
-  const std::vector<ContactHistory>& history = neighbors_.history();
+  const PairHistory& history = neighbors_.history();
   pair_live_.resize(history.size());
-  for (std::size_t k = 0; k < history.size(); ++k) pair_live_[k] = history[k].bonded != 0.0;
+  for (std::size_t k = 0; k < history.size(); ++k) pair_live_[k] = history.bonded(k) ? 1 : 0;
 }
 
 void Simulation::find_wall_candidates() {
@@ -370,7 +379,7 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
 void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) {
   const std::size_t n = particles_.size();
   const Particles& p = particles_;
-  std::vector<ContactHistory>& history = neighbors_.history();
+  PairHistory& history = neighbors_.history();
   std::uint8_t* live = pair_live_.data();
   const double gap_bound = cohesive_gap_bound_;
   const std::size_t pair_count = neighbors_.pair_count();
@@ -384,7 +393,7 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
   const double* mass = p.mass.data();
   const int* material = p.material.data();
   const std::uint32_t* partner = neighbors_.partners();
-  const ContactHistory* kept = history.data();
+  const PairHistory::Spring* kept = history.springs();
   const std::size_t block_end = std::min(n, (b + 1) * PairShares::kRows);
   for (std::size_t i = b * PairShares::kRows; i < block_end; ++i) {
     // The row sums go where the reduce finishes the particle's force (particles_.force and
@@ -421,7 +430,7 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
       const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
       if (dist2 >= reach * reach) {
         if (live[k] != 0) {
-          if (history[k].bonded != 0.0) history[k] = ContactHistory{};
+          if (history.bonded(k)) history.clear(k);
           pair_shares_.clear(neighbors_.incoming_slot(k));
           live[k] = 0;
         }
@@ -438,7 +447,7 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
       if (!batch_law_covers(params)) continue;
       const Vec3 dv = vi - velocity[j];
       const Vec3 wj = spin[j];
-      const ContactHistory& h = kept[k];
+      const PairHistory::Spring& h = kept[k];
       lane[kBatchRi * stride] = ri;
       lane[kBatchRj * stride] = rj;
       lane[kBatchMi * stride] = mass_i;
@@ -470,14 +479,14 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
   batch.evaluate(history_dt, settings_.batched_pair_law);
   const Particles& p = particles_;
   const PairParams& params = *batch.params();
-  std::vector<ContactHistory>& history = neighbors_.history();
+  PairHistory& history = neighbors_.history();
   for (std::size_t l = 0; l < batch.size(); ++l) {
     const std::size_t k = batch.pair(l);
     const std::uint32_t i = batch.row(l), j = batch.partner(l);
     const std::size_t slot = neighbors_.incoming_slot(k);
     const BatchLaneState state = batch.state(l);
     if (state == kBatchIdle) {
-      history[k] = ContactHistory{};
+      history.clear(k);
       pair_live_[k] = 0;
       pair_shares_.clear(slot);
       continue;
@@ -485,11 +494,9 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
     Vec3 force, torque_i, torque_j;
     double rolling_i = 0.0, rolling_j = 0.0;
     if (state == kBatchActs) {
-      ContactHistory& h = history[k];
-      h.tangential = {batch.get(kBatchNewXix, l), batch.get(kBatchNewXiy, l),
-                      batch.get(kBatchNewXiz, l)};
-      h.bonded = 1.0;
-      h.jkr_root = batch.get(kBatchNewRoot, l);
+      history.set_acting(
+          k, {batch.get(kBatchNewXix, l), batch.get(kBatchNewXiy, l), batch.get(kBatchNewXiz, l)},
+          batch.get(kBatchNewRoot, l));
       // The scalar law also empties the rolling spring in the gap without gap friction; the
       // models the batch covers never fill it, so it is empty already.
       force = {batch.get(kBatchFx, l), batch.get(kBatchFy, l), batch.get(kBatchFz, l)};
@@ -518,7 +525,9 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
         const double ij = p.inertia[j] + p.mass[j] * rj * rj;
         c.rolling_inertia = ii * ij / (ii + ij);
       }
-      const ContactOutput out = evaluate_contact(params, c, history[k], history_dt);
+      ContactHistory h = history.get(k);
+      const ContactOutput out = evaluate_contact(params, c, h, history_dt);
+      history.set(k, h);
       if (!out.active) {
         pair_live_[k] = 0;
         pair_shares_.clear(slot);
@@ -728,7 +737,8 @@ SimulationState Simulation::save_state() const {
           v.listed_radius,
           v.listed_count,
           v.wall_history,
-          {v.neighbors.offsets, v.neighbors.partner, v.neighbors.history, v.neighbors.builds},
+          {v.neighbors.offsets, v.neighbors.partner, v.neighbors.history.unpacked(),
+           v.neighbors.builds},
           v.factories,
           v.mesh_contacts};
 }
@@ -858,7 +868,8 @@ void Simulation::restore_state(SimulationState state) {
 
 std::size_t Simulation::active_pair_contacts() const {
   std::size_t count = 0;
-  for (const ContactHistory& h : neighbors_.history()) count += h.bonded != 0.0 ? 1 : 0;
+  const PairHistory& history = neighbors_.history();
+  for (std::size_t k = 0; k < history.size(); ++k) count += history.bonded(k) ? 1 : 0;
   return count;
 }
 

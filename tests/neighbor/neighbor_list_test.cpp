@@ -169,8 +169,8 @@ TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   // Label every pair's history with the pair's identity (slot i, slot j).
   for (std::size_t i = 0; i < c.x.size(); ++i)
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k)
-      list.history()[k] = {
-          {static_cast<double>(i), static_cast<double>(list.partner(k)), 0}, {}, 1.0};
+      list.history().set(
+          k, {{static_cast<double>(i), static_cast<double>(list.partner(k)), 0}, {}, 1.0});
   // Reverse the slots: new slot s holds old slot n-1-s, so every pair's orientation flips.
   const std::size_t n = c.x.size();
   std::vector<std::size_t> old_slot(n);
@@ -184,7 +184,7 @@ TEST(NeighborList, HistoryFollowsParticlesThroughReordering) {
   std::size_t checked = 0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-      const ContactHistory& h = list.history()[k];
+      const ContactHistory h = list.history().get(k);
       const double oi = static_cast<double>(old_slot[i]),
                    oj = static_cast<double>(old_slot[list.partner(k)]);
       // Stored as (lower old slot, higher old slot), seen now from the other side: negated.
@@ -210,7 +210,8 @@ TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const std::size_t j = list.partner(k);
       if (marked(std::min(i, j), std::max(i, j)))
-        list.history()[k] = {{static_cast<double>(i) + 1, static_cast<double>(j) + 1, 0}, {}, 1.0};
+        list.history().set(k,
+                           {{static_cast<double>(i) + 1, static_cast<double>(j) + 1, 0}, {}, 1.0});
     }
   std::vector<std::size_t> old_slot;
   Cloud kept;
@@ -228,7 +229,7 @@ TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
   for (std::size_t i = 0; i < kept.x.size(); ++i)
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const std::size_t oi = old_slot[i], oj = old_slot[list.partner(k)];
-      const ContactHistory& h = list.history()[k];
+      const ContactHistory h = list.history().get(k);
       if (!marked(std::min(oi, oj), std::max(oi, oj))) {
         EXPECT_TRUE(is_empty(h)) << oi << " " << oj;
         ++empty;
@@ -245,10 +246,10 @@ TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
   EXPECT_GT(empty, 200u);
 }
 
-// The rebuild keeps the touched histories in a 32-byte form when they fit it (no rolling spring,
-// the flag 0 or 1, no negative root) and whole otherwise; either way every field must come back
-// bit for bit. `odd` is what one entry gets that the compact form cannot hold.
-enum class OddEntry { kNone, kRollingSpring, kNegativeZeroRoot, kHalfFlag };
+// The rebuild carries the touched histories over in PairHistory's form, which keeps rolling
+// springs only once one is set; either way every field must come back bit for bit. `odd` is
+// what one entry gets that the soil's models never write.
+enum class OddEntry { kNone, kRollingSpring, kNegativeZeroRoot };
 
 class NeighborListKeptHistory : public ::testing::TestWithParam<OddEntry> {};
 
@@ -288,29 +289,27 @@ TEST_P(NeighborListKeptHistory, EveryFieldSurvivesARebuildExactly) {
     case OddEntry::kNegativeZeroRoot:
       odd = {{1e-7, 0, 0}, {}, 0.0, -0.0};
       break;
-    case OddEntry::kHalfFlag:
-      odd.bonded = 0.5;
-      break;
   }
-  std::copy(written.begin(), written.end(), list.history().begin());
+  for (std::size_t k = 0; k < written.size(); ++k) list.history().set(k, written[k]);
   std::vector<std::size_t> same_slot(n);
   for (std::size_t s = 0; s < n; ++s) same_slot[s] = s;
   list.build(c.x, c.r, d, 0.2e-3, 2.6e-3, same_slot);
   ASSERT_EQ(list.pair_count(), written.size());
-  for (std::size_t k = 0; k < written.size(); ++k)
-    ASSERT_EQ(std::memcmp(&list.history()[k], &written[k], sizeof(ContactHistory)), 0)
-        << "pair " << k;
+  EXPECT_EQ(list.history().keeps_rolling_springs(), GetParam() == OddEntry::kRollingSpring);
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    const ContactHistory h = list.history().get(k);
+    ASSERT_EQ(std::memcmp(&h, &written[k], sizeof(ContactHistory)), 0) << "pair " << k;
+  }
 }
 
 std::string odd_entry_name(const ::testing::TestParamInfo<OddEntry>& param) {
-  constexpr std::array<const char*, 4> kNames{"Compact", "RollingSpring", "NegativeZeroRoot",
-                                              "HalfFlag"};
+  constexpr std::array<const char*, 3> kNames{"Compact", "RollingSpring", "NegativeZeroRoot"};
   return kNames[static_cast<std::size_t>(param.param)];
 }
 
 INSTANTIATE_TEST_SUITE_P(Forms, NeighborListKeptHistory,
                          ::testing::Values(OddEntry::kNone, OddEntry::kRollingSpring,
-                                           OddEntry::kNegativeZeroRoot, OddEntry::kHalfFlag),
+                                           OddEntry::kNegativeZeroRoot),
                          odd_entry_name);
 
 }  // namespace

@@ -149,7 +149,7 @@ bool separated_pairs_have_no_history(const Simulation& sim) {
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const std::uint32_t j = list.partner(k);
       const double gap = norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j];
-      if (gap > 0.0 && !is_empty(list.history()[k])) return false;
+      if (gap > 0.0 && !list.history().empty_at(k)) return false;
     }
   }
   return true;

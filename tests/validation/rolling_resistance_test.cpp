@@ -1,4 +1,5 @@
-// A sphere rolling without slip on a horizontal plane wall, slowed by rolling resistance.
+// A sphere rolling without slip on a horizontal plane wall, slowed by rolling resistance (and,
+// at the end, two spheres stuck together that the EPSD spring stops rolling on each other).
 //
 // A rolling torque of constant magnitude tau = mu_r F_n R against the spin, with friction F at
 // the contact keeping the contact point still (v = R w):
@@ -103,6 +104,45 @@ TEST(RollingResistanceNone, RollsOnAtConstantSpeed) {
   const Particles& p = sim->particles();
   EXPECT_NEAR(p.velocity[0].x / kV0, 1.0, 1e-6);
   EXPECT_NEAR(p.position[0].x / (kV0 * sim->time()), 1.0, 1e-6);
+}
+
+// The EPSD spring of a pair of particles lives in the neighbour list's history (PairHistory),
+// apart from the walls' springs above. Two soil spheres held together by JKR cohesion, no
+// gravity, one spun about an axis across the line of centres: sliding friction gives both
+// spheres the same torque (the same arm, opposite forces), so only the rolling torque changes the
+// relative spin w_r = w_a - w_b. The spring winds up, stops the relative rolling within a few
+// milliseconds and, being elastic, turns it back (w_r overshoots below zero) before its damping
+// settles it. A spring lost between steps would leave only torques proportional to w_r: w_r
+// would decay without ever changing sign.
+TEST(RollingResistanceEpsd, APairStuckTogetherStopsRollingOnEachOtherLikeASpring) {
+  const double r = 1e-3, w0 = 50.0;
+  const Material soil = test::soil();
+  Interaction in;
+  in.restitution = 0.5;
+  in.static_friction = 0.5;
+  in.rolling_friction = 0.2;
+  in.rolling = RollingModel::kEpsd;
+  in.surface_energy = 0.14;
+  const double rayleigh =
+      M_PI * r * std::sqrt(soil.density / soil.shear_modulus) / (0.1631 * soil.poisson + 0.8766);
+  auto sim = test::make_simulation({soil}, in, {}, 0.2 * rayleigh);
+  sim->add_particle(test::sphere({0, 0, 0}, r, {}, {0, w0, 0}));
+  sim->add_particle(test::sphere({2 * r, 0, 0}, r));
+  sim->initialize();
+  auto relative_spin = [&] {
+    const Particles& p = sim->particles();
+    return p.angular_velocity[0].y - p.angular_velocity[1].y;
+  };
+  double lowest = w0;
+  while (sim->time() < 0.005) {
+    sim->step();
+    lowest = std::min(lowest, relative_spin());
+  }
+  EXPECT_LT(lowest, -0.1 * w0) << "the spring turns the relative spin back";
+  EXPECT_GT(lowest, -0.5 * w0) << "and its damping takes energy out";
+  while (sim->time() < 0.05) sim->step();
+  EXPECT_LT(std::fabs(relative_spin()), 1e-3 * w0);
+  EXPECT_EQ(sim->active_pair_contacts(), 1u) << "still stuck together";
 }
 
 }  // namespace
