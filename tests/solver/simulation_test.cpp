@@ -141,15 +141,16 @@ TEST(Simulation, ASphereInAWallsCohesiveGapIsPulledInWhateverTheSkin) {
   EXPECT_EQ(sim->active_wall_contacts(), 1u);
 }
 
-/// Whether every listed pair that is out of contact has an empty history.
-bool separated_pairs_have_no_history(const Simulation& sim) {
+/// Whether every listed pair farther apart than `beyond` (out of contact, and out of a cohesive
+/// range) has an empty history.
+bool separated_pairs_have_no_history(const Simulation& sim, double beyond = 0.0) {
   const Particles& p = sim.particles();
   const NeighborList& list = sim.neighbors();
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const std::uint32_t j = list.partner(k);
       const double gap = norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j];
-      if (gap > 0.0 && !list.history().empty_at(k)) return false;
+      if (gap > beyond && !list.history().empty_at(k)) return false;
     }
   }
   return true;
@@ -159,10 +160,16 @@ TEST(Simulation, APairThatSeparatesLeavesNoHistoryBehindWhetherOrNotTheListWasRe
   // An oblique frictional collision stores a tangential spring. At every step after the spheres
   // part, the still listed pair's history must be empty: with a list never rebuilt, and with
   // one rebuilt at about every step, whose pairs enter the new list with their history carried
-  // over (a skin about the gap the spheres open in one step keeps them listed then).
-  for (const double skin : {5e-3, 5e-8}) {
+  // over (a skin about the gap the spheres open in one step keeps them listed then). Without
+  // cohesion the pair runs the scalar law; with classic JKR, the batched law, which files its
+  // results into the history apart from the scalar law, and the spheres part beyond the neck's
+  // range (about 10 nm here; 1 um is taken as out of it).
+  for (const auto& [surface_energy, skin] :
+       {std::pair{0.0, 5e-3}, std::pair{0.0, 5e-8}, std::pair{0.05, 5e-3}, std::pair{0.05, 5e-8}}) {
+    SCOPED_TRACE("surface energy " + std::to_string(surface_energy));
     Interaction in = frictionless(0.5);
     in.static_friction = 0.5;
+    in.surface_energy = surface_energy;
     MaterialTable table({test::glass()});
     table.set_interaction(0, 0, in);
     SimulationSettings settings;
@@ -175,7 +182,7 @@ TEST(Simulation, APairThatSeparatesLeavesNoHistoryBehindWhetherOrNotTheListWasRe
     for (int s = 0; s < 20000; ++s) {
       sim.step();
       touched = touched || sim.active_pair_contacts() == 1;
-      clean = clean && separated_pairs_have_no_history(sim);
+      clean = clean && separated_pairs_have_no_history(sim, surface_energy > 0.0 ? 1e-6 : 0.0);
     }
     EXPECT_TRUE(touched) << "skin " << skin;
     EXPECT_TRUE(clean) << "skin " << skin;
