@@ -3,12 +3,12 @@
 //
 // A ContactHistory is 64 B: the tangential spring, the JKR root, the flag and the EPSD rolling
 // spring. The pair loop reads the first two of every pair in reach and writes them back, so they
-// sit together, 32 B an entry, two to a cache line. The flag is a byte of its own, read when a
-// pair leaves the range. The rolling spring, which only the EPSD rolling model fills, has storage
-// only once some entry needs it (Simulation asks for it when a material pair uses that model).
-// Half the memory of whole entries, and half the bytes the pair loop and the rebuild move; every
-// field reads back exactly as it was set, except the flag, which is stored as 0 or 1 (the law
-// writes only those).
+// sit together, 32 B an entry, two to a cache line. The flag is a byte of its own: the pair loop
+// reads it for every pair out of range, to learn whether there is a history and a share to clear.
+// The rolling spring, which only the EPSD rolling model fills, has storage only once some entry
+// needs it (Simulation asks for it when a material pair uses that model). Half the memory of whole
+// entries, and half the bytes the pair loop and the rebuild move; every field reads back exactly as
+// it was set, except the flag, which is stored as 0 or 1 (the law writes only those).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -228,7 +228,6 @@ void Simulation::rebuild(bool tools_stale) {
   pending_insertions_ = false;
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
   find_reduce_dependencies();
-  mark_live_pairs();
   find_wall_candidates();
 }
 
@@ -252,12 +251,6 @@ void Simulation::assign_listed_radii() {
     listed_radius_[i] =
         p.radius[i] + std::clamp(std::isfinite(wanted) ? wanted : highest, lowest, highest);
   }
-}
-
-void Simulation::mark_live_pairs() {
-  const PairHistory& history = neighbors_.history();
-  pair_live_.resize(history.size());
-  for (std::size_t k = 0; k < history.size(); ++k) pair_live_[k] = history.bonded(k) ? 1 : 0;
 }
 
 void Simulation::find_wall_candidates() {
@@ -380,7 +373,6 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
   const std::size_t n = particles_.size();
   const Particles& p = particles_;
   PairHistory& history = neighbors_.history();
-  std::uint8_t* live = pair_live_.data();
   const double gap_bound = cohesive_gap_bound_;
   const std::size_t pair_count = neighbors_.pair_count();
   pair_shares_.begin_block(b);
@@ -429,10 +421,11 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
       // Most listed pairs are within the skin but out of range: reject them on squared distance.
       const double reach = params.cohesion == CohesionModel::kNone ? touch : touch + gap_bound;
       if (dist2 >= reach * reach) {
-        if (live[k] != 0) {
-          if (history.bonded(k)) history.clear(k);
+        // Only a pair that acted at its last evaluation (or came into the list with a contact)
+        // has a history or a share to clear: the others are rejected on the flag's byte alone.
+        if (history.bonded(k)) {
+          history.clear(k);
           pair_shares_.clear(neighbors_.incoming_slot(k));
-          live[k] = 0;
         }
         continue;
       }
@@ -472,7 +465,7 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
 }
 
 // Runs the law over a batch and files each lane's result in the batch's (list) order: the pair's
-// history, its live flag, the partner's share, and the row sums, which therefore add the same
+// history (with its flag), the partner's share, and the row sums, which therefore add the same
 // terms in the same order as one pair at a time. Lanes the batched law leaves (kBatchScalar) get
 // the scalar law here, from the same inputs.
 void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double history_dt) {
@@ -487,7 +480,6 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
     const BatchLaneState state = batch.state(l);
     if (state == kBatchIdle) {
       history.clear(k);
-      pair_live_[k] = 0;
       pair_shares_.clear(slot);
       continue;
     }
@@ -529,7 +521,6 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
       const ContactOutput out = evaluate_contact(params, c, h, history_dt);
       history.set(k, h);
       if (!out.active) {
-        pair_live_[k] = 0;
         pair_shares_.clear(slot);
         continue;
       }
@@ -539,7 +530,6 @@ void Simulation::file_pair_batch(PairBatch& batch, std::size_t block, double his
       rolling_i = out.rolling_i;
       rolling_j = out.rolling_j;
     }
-    pair_live_[k] = 1;
     pair_shares_.set(slot, block, {force, torque_j, rolling_j});
     particles_.force[i] += force;
     particles_.torque[i] += torque_i;
@@ -861,7 +851,6 @@ void Simulation::restore_state(SimulationState state) {
   find_reduce_dependencies();
   pending_insertions_ = false;
   initialized_ = true;
-  mark_live_pairs();
   find_wall_candidates();  // from the restored reference positions: the list's own
   start_energy_budget();   // anew: what entered before the checkpoint is not in it
 }

@@ -177,8 +177,6 @@ class Simulation {
   /// Marks, per particle, the walls it can reach before the next rebuild (from the reference
   /// positions), and empties the history of any other: the reduce then reads only those.
   void find_wall_candidates();
-  /// pair_live_ from the list's histories (after a rebuild or a restore).
-  void mark_live_pairs();
 
   Particles particles_;
   MaterialTable materials_;
@@ -213,11 +211,7 @@ class Simulation {
   std::vector<Vec3> wall_block_force_;  // [block * walls + wall], fixed-size particle blocks
   std::vector<std::uint64_t> wall_candidates_;  // per particle: bit w if wall w is within reach
   PairShares pair_shares_;                      // the j side's share of each acting pair
-  // Per listed pair: 1 if its history or its share may be non-empty (it acted at its last
-  // evaluation, or came into the list with a history). A pair out of range with 0 has nothing
-  // to clear, so the pair loop rejects it without reading its 64-byte history.
-  std::vector<std::uint8_t> pair_live_;
-  std::vector<PairBatch> pair_batches_;  // per thread: the pair loop's batch
+  std::vector<PairBatch> pair_batches_;         // per thread: the pair loop's batch
   // Per reduce block (kWallBlock particles): the first row with a partner in it, and whether the
   // pair loop reduced it this step; the blocks it did not, for reduce_forces().
   std::vector<std::size_t> reduce_first_row_;
