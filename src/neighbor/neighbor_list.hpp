@@ -34,8 +34,8 @@ class NeighborList {
     std::vector<ContactHistory> history;
     std::size_t builds = 0;
   };
-  Saved save() const { return {offsets_, partner_, history_.unpacked(), builds_}; }
-  /// The same, in place (no copies), valid until the next build.
+  /// The same, in place (no copies), valid until the next build; Simulation::save_state copies
+  /// it into a Saved.
   struct SavedView {
     const std::vector<std::size_t>& offsets;
     const std::vector<std::uint32_t>& partner;
