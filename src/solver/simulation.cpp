@@ -307,12 +307,22 @@ void Simulation::find_reduce_dependencies() {
   const std::size_t blocks = reduce_blocks(n);
   reduce_first_row_.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b) reduce_first_row_[b] = b * kWallBlock;
+  // Per pair block, the last reduce block its shares go to: its own at least.
+  const std::size_t pair_blocks = pair_shares_.blocks();
+  pair_last_reduce_.resize(pair_blocks);
   const std::uint32_t* partner = neighbors_.partners();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
-      std::size_t& first = reduce_first_row_[partner[k] / kWallBlock];
-      first = std::min(first, i);
+  for (std::size_t b = 0; b < pair_blocks; ++b) {
+    std::size_t last = b * PairShares::kRows / kWallBlock;
+    const std::size_t row_end = std::min(n, (b + 1) * PairShares::kRows);
+    for (std::size_t i = b * PairShares::kRows; i < row_end; ++i) {
+      for (std::size_t k = neighbors_.row_begin(i); k < neighbors_.row_end(i); ++k) {
+        const std::size_t w = partner[k] / kWallBlock;
+        std::size_t& first = reduce_first_row_[w];
+        first = std::min(first, i);
+        last = std::max(last, w);
+      }
     }
+    pair_last_reduce_[b] = last;
   }
 }
 
@@ -339,6 +349,27 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   const std::size_t runs = (blocks + run - 1) / run;
   reduce_done_.assign(blocks, 0);
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
+  const bool single = threads == 1 || n <= kParallelMinimum;
+  // Which reduce blocks the pair loop reduces on the way (see below), and which pair blocks'
+  // shares are all read there, by the thread that filed them: those take a buffer of that
+  // thread's pool and give it back after the reduce of the last particle they go to
+  // (PairShares). The others keep a buffer of their own until reduce_forces().
+  reduce_on_the_way_.resize(blocks);
+  for (std::size_t w = 0; w < blocks; ++w) {
+    reduce_on_the_way_[w] = single || reduce_first_row_[w] >= w / run * run * kWallBlock;
+  }
+  pair_pooled_.resize(pair_blocks);
+  for (std::size_t b = 0; b < pair_blocks; ++b) {
+    const std::size_t own = b / kPairBlocksPerReduce;
+    bool pooled = true;
+    for (std::size_t w = own; w <= pair_last_reduce_[b] && pooled; ++w) {
+      pooled = reduce_on_the_way_[w] != 0 && (single || w / run == own / run);
+    }
+    pair_pooled_[b] = pooled;
+  }
+  pair_shares_.reclaim(threads);
+  if (pooled_live_.size() < threads) pooled_live_.resize(threads);
+  for (std::vector<std::size_t>& live : pooled_live_) live.clear();
     // Each reduce block is reduced (reduce_block) as soon as the last share of its particles is
     // filed, while those shares are still in the core's cache: read back after the whole pair
     // loop they came from memory, and waiting for them was most of the reduce. Its shares come
@@ -349,17 +380,31 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
     // block's sums are the same either way.
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
   for (std::size_t r = 0; r < runs; ++r) {
-    PairBatch& batch = pair_batches_[static_cast<std::size_t>(omp_get_thread_num())];
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    PairBatch& batch = pair_batches_[thread];
+    std::vector<std::size_t>& live = pooled_live_[thread];
     const bool alone = omp_get_num_threads() == 1;
     const std::size_t first = r * run, last = std::min(blocks, first + run);
     for (std::size_t w = first; w < last; ++w) {
       const std::size_t end = std::min(pair_blocks, (w + 1) * kPairBlocksPerReduce);
       for (std::size_t b = w * kPairBlocksPerReduce; b < end; ++b) {
+        if (pair_pooled_[b] != 0) {
+          pair_shares_.begin_pooled_block(b, thread);
+          live.push_back(b);
+        } else {
+          pair_shares_.begin_block(b);
+        }
         pair_block(b, batch, history_dt);
       }
-      if (alone || reduce_first_row_[w] >= first * kWallBlock) {
+      if (alone || reduce_on_the_way_[w] != 0) {
         reduce_block(w, history_dt, kick);
         reduce_done_[w] = 1;
+        // The pooled blocks whose last reader this was give their buffers back.
+        std::erase_if(live, [&](std::size_t b) {
+          if (pair_last_reduce_[b] > w) return false;
+          pair_shares_.release(b, thread);
+          return true;
+        });
       }
     }
   }
@@ -375,7 +420,6 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
   PairHistory& history = neighbors_.history();
   const double gap_bound = cohesive_gap_bound_;
   const std::size_t pair_count = neighbors_.pair_count();
-  pair_shares_.begin_block(b);
   // Plain pointers, taken here: the loop below stores into the batch at every pair, and
   // through members the compiler would have to reload each array's start after each store.
   const Vec3* position = p.position.data();

@@ -216,6 +216,13 @@ class Simulation {
   // pair loop reduced it this step; the blocks it did not, for reduce_forces().
   std::vector<std::size_t> reduce_first_row_;
   std::vector<std::uint8_t> reduce_done_;
+  // Whether the pair loop reduces a reduce block on the way (this step's runs); per pair block,
+  // the last reduce block its shares go to (from the list), and whether they take a pooled
+  // buffer this step; per thread, its pair blocks holding a pooled buffer.
+  std::vector<std::uint8_t> reduce_on_the_way_;
+  std::vector<std::size_t> pair_last_reduce_;
+  std::vector<std::uint8_t> pair_pooled_;
+  std::vector<std::vector<std::size_t>> pooled_live_;
   std::vector<std::size_t> reduce_waiting_;
   double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'

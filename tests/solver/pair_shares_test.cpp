@@ -70,5 +70,58 @@ TEST(PairShares, HandlesSplitTheirBitsByTheNumberOfBlocks) {
   EXPECT_EQ(shares.find(3), nullptr);
 }
 
+TEST(PairShares, APooledBlockGivesItsBufferBackToTheNextBlockOfItsThread) {
+  // Three blocks on one thread's pool: block 0 takes a buffer, block 1 a second one while 0
+  // still holds its shares; once 0 is released, block 2 gets 0's buffer back (the same memory,
+  // which is the point: it is still in the cache), and 1's shares are untouched.
+  PairShares shares;
+  shares.reset(3 * PairShares::kRows, 6);
+  shares.reclaim(2);
+  shares.begin_pooled_block(0, 1);
+  shares.set(0, 0, share(10));
+  shares.set(1, 0, share(11));
+  shares.begin_pooled_block(1, 1);
+  shares.set(2, 1, share(20));
+  const PairShares::Share* first = shares.find(0);
+  ASSERT_NE(first, nullptr);
+  EXPECT_NE(shares.find(2), first);
+  shares.release(0, 1);
+  shares.begin_pooled_block(2, 1);
+  shares.set(4, 2, share(30));
+  EXPECT_EQ(shares.find(4), first);
+  EXPECT_EQ(shares.find(4)->rolling_j, 30.0);
+  EXPECT_EQ(shares.find(2)->rolling_j, 20.0);
+  // Another thread's pool is its own: its first block gets a buffer of its own.
+  shares.begin_pooled_block(0, 0);
+  shares.set(0, 0, share(40));
+  EXPECT_NE(shares.find(0), first);
+  EXPECT_NE(shares.find(0), shares.find(2));
+  EXPECT_EQ(shares.find(4)->rolling_j, 30.0);
+  // A new step: reclaim frees every buffer, and the pool hands them out again.
+  shares.reclaim(2);
+  shares.begin_pooled_block(0, 1);
+  shares.set(0, 0, share(50));
+  shares.begin_pooled_block(1, 1);
+  shares.set(2, 1, share(60));
+  EXPECT_TRUE(shares.find(0) == first || shares.find(2) == first);
+  EXPECT_EQ(shares.find(0)->rolling_j, 50.0);
+  EXPECT_EQ(shares.find(2)->rolling_j, 60.0);
+}
+
+TEST(PairShares, ABlockOfItsOwnAndAPooledOneDoNotShareMemory) {
+  PairShares shares;
+  shares.reset(2 * PairShares::kRows, 2);
+  shares.reclaim(1);
+  shares.begin_block(0);
+  shares.set(0, 0, share(1));
+  shares.begin_pooled_block(1, 0);
+  shares.set(1, 1, share(2));
+  shares.release(1, 0);
+  shares.begin_pooled_block(1, 0);
+  shares.set(1, 1, share(3));
+  EXPECT_EQ(shares.find(0)->rolling_j, 1.0);
+  EXPECT_EQ(shares.find(1)->rolling_j, 3.0);
+}
+
 }  // namespace
 }  // namespace clod
