@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -456,7 +457,13 @@ TEST(HoleformCommand, APassWithVtkFramesIsAnimatedByParaView) {
   int rendered = -1;
   for (int attempt = 0; attempt < 3 && rendered != 0; ++attempt)
     rendered = std::system(command.c_str());
-  ASSERT_EQ(rendered, 0) << command;
+  if (rendered != 0) {
+    // The last try's log, which says why (it went once under a fully loaded sanitizer suite,
+    // exit status 134 three times, and passed alone).
+    std::ifstream in(out / "animate.log");
+    const std::string why((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    FAIL() << command << " exited with status " << rendered << ":\n" << why;
+  }
   for (std::size_t k = 0; k < frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "pass_%04zu.png", k);

@@ -195,6 +195,36 @@ TEST(Simulation, APairThatSeparatesLeavesNoHistoryBehindWhetherOrNotTheListWasRe
   }
 }
 
+TEST(Simulation, EachPairTakesTheInteractionOfItsOwnTwoMaterials) {
+  // Three pairs at rest, far apart, each overlapping by delta: soil-soil, soil-glass and
+  // glass-glass. Each presses with Hertz's 4/3 E* sqrt(R*) delta^1.5 of its own two materials
+  // (E* from 2 to 5,000 times soil's), whichever of its particles heads the pair's row: a pair
+  // loop that took one material for all, or the row's for both, would give another E*.
+  const Material soil = test::soil(), glass = test::glass();
+  // Elastic (e = 1): no damping of the tiny speeds that the first half kick gives.
+  auto sim = test::make_simulation({soil, glass}, frictionless(1.0), {}, 1e-9);
+  const double r = 1e-3, delta = 1e-6;
+  const int kinds[3][2] = {{0, 0}, {0, 1}, {1, 1}};
+  for (int pair = 0; pair < 3; ++pair) {
+    const double x = 0.01 * pair;
+    sim->add_particle(test::sphere({x, 0, 0}, r, {}, {}, kinds[pair][0]));
+    sim->add_particle(test::sphere({x + 2 * r - delta, 0, 0}, r, {}, {}, kinds[pair][1]));
+  }
+  sim->step();
+  const Particles& p = sim->particles();
+  ASSERT_EQ(p.size(), 6u);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = static_cast<int>(p.id[i]);
+    const int pair = id / 2;
+    const Material& a = kinds[pair][0] == 0 ? soil : glass;
+    const Material& b = kinds[pair][1] == 0 ? soil : glass;
+    const double expected =
+        4.0 / 3.0 * effective_youngs_modulus(a, b) * std::sqrt(0.5 * r) * std::pow(delta, 1.5);
+    EXPECT_NEAR(norm(p.force[i]), expected, 1e-6 * expected) << "particle " << id;
+    EXPECT_NEAR(p.force[i].x, id % 2 == 0 ? -expected : expected, 1e-6 * expected);
+  }
+}
+
 TEST(Simulation, FreeFallIsExact) {
   auto sim = test::make_simulation({test::glass()}, frictionless(0.5), {}, 1e-4, {0, 0, -9.81});
   sim->add_particle(test::sphere({0, 0, 0}, 1e-3, {1.0, 0, 2.0}));
