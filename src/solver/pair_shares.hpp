@@ -17,7 +17,6 @@
 // it back once read, so that the same few buffers, in the core's cache, serve the whole step.
 // With a buffer of its own per block, every step wrote each block's shares to fresh lines:
 // read from memory before the first write, and written back to memory after the last read.
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
