@@ -360,10 +360,11 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   }
   pair_pooled_.resize(pair_blocks);
   for (std::size_t b = 0; b < pair_blocks; ++b) {
+    // Alone, a thread reduces every block on the way, in order: every block is pooled.
     const std::size_t own = b / kPairBlocksPerReduce;
     bool pooled = true;
-    for (std::size_t w = own; w <= pair_last_reduce_[b] && pooled; ++w) {
-      pooled = reduce_on_the_way_[w] != 0 && (single || w / run == own / run);
+    for (std::size_t w = own; !single && w <= pair_last_reduce_[b] && pooled; ++w) {
+      pooled = reduce_on_the_way_[w] != 0 && w / run == own / run;
     }
     pair_pooled_[b] = pooled;
   }
