@@ -705,16 +705,28 @@ void Simulation::step() {
           p.angular_velocity[i], p.torque[i], p.rolling_resistance[i], 0.5 * dt * p.inv_inertia[i]);
       const double r = p.radius[i];
       if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, r);
-      const Vec3 x = p.position[i] + dt * p.velocity[i];
-      const double d2 = norm2(x - x0[i]);
-      const bool fast = norm2(p.velocity[i]) > fast2 * r * r;
+      // The new position by components: as a Vec3 it was kept on the stack, written as three
+      // 8-byte stores and read back as one 16-byte load, which cannot be forwarded from them,
+      // a stall for every particle (perf annotate).
+      Vec3& position = p.position[i];
+      const Vec3& v = p.velocity[i];
+      const double x = position.x + dt * v.x, y = position.y + dt * v.y, z = position.z + dt * v.z;
+      const double d2 = norm2(Vec3{x - x0[i].x, y - x0[i].y, z - x0[i].z});
+      const bool fast = norm2(v) > fast2 * r * r;
       // NaN compares false: map it above any real value so a broken state cannot hide. A broken
       // or too fast particle keeps its last position, which the reports inspect and name.
       const bool finite = d2 <= 1e300;
-      p.position[i] = finite && !fast ? x : p.position[i];
+      if (finite && !fast) {
+        position.x = x;
+        position.y = y;
+        position.z = z;
+      }
       moved.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
       too_fast |= fast ? 1 : 0;
-      if (i < tracked) tool_moved2 = std::max(tool_moved2, finite ? norm2(x - xm[i]) : 1e301);
+      if (i < tracked) {
+        const Vec3 from_tool = {x - xm[i].x, y - xm[i].y, z - xm[i].z};
+        tool_moved2 = std::max(tool_moved2, finite ? norm2(from_tool) : 1e301);
+      }
     }
   }
   time_ += dt;
