@@ -4,13 +4,14 @@
     cachegrind_sum.py FILE [TOP]
 
 Columns: instructions (Ir), data reads and writes (Dr, Dw), first-level data misses (D1mr,
-D1mw), conditional branches and their mispredictions by cachegrind's simple predictor (Bc,
-Bcm). Counts, not times: the same binary on the same input gives the same numbers.
+D1mw), last-level data misses (DLmr, DLmw: lines from and to memory), conditional branches and
+their mispredictions by cachegrind's simple predictor (Bc, Bcm). Counts, not times: the same
+binary on the same input gives the same numbers.
 """
 import collections
 import sys
 
-SHOWN = ["Ir", "Dr", "Dw", "D1mr", "D1mw", "Bc", "Bcm"]
+SHOWN = ["Ir", "Dr", "Dw", "D1mr", "D1mw", "DLmr", "DLmw", "Bc", "Bcm"]
 
 
 def main() -> None:
@@ -40,10 +41,10 @@ def main() -> None:
                  "--branch-sim=yes --cache-sim=yes)")
     index = [events.index(e) for e in SHOWN]
     grand = [sum(v[k] for v in totals.values()) for k in range(len(events))]
-    print("%-48s" % "function" + "".join("%14s" % e for e in SHOWN))
-    print("%-48s" % "(all)" + "".join("%14d" % grand[k] for k in index))
+    print("%-44s" % "function" + "".join("%13s" % e for e in SHOWN))
+    print("%-44s" % "(all)" + "".join("%13d" % grand[k] for k in index))
     for name, sums in sorted(totals.items(), key=lambda kv: -kv[1][0])[:top]:
-        print("%-48s" % name[:48] + "".join("%14d" % sums[k] for k in index))
+        print("%-44s" % name[:44] + "".join("%13d" % sums[k] for k in index))
 
 
 if __name__ == "__main__":
