@@ -10,7 +10,7 @@ BENCH="$(cd "$(dirname "$0")" && pwd)"
 W="${WORK:-$BENCH/work}/settle-ligbed"
 THREADS="${THREADS:-2}"
 [ -f "$W/settled_clod_200000.csv" ] || { echo "ab_settle: no $W/settled_clod_200000.csv" >&2; exit 1; }
-b=($(sed -n 's/^box: //p' "$W/settled_clod_200000.box"))
+read -r -a b < <(sed -n 's/^box: //p' "$W/settled_clod_200000.box")
 out=$(mktemp -d)
 for bin in "$@"; do
   rm -rf "$out/run"

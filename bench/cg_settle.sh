@@ -21,7 +21,7 @@ CG_ARGS="${CG_ARGS:-}"
 command -v valgrind > /dev/null || { echo "cg_settle: no valgrind (apt-get install valgrind)" >&2; exit 1; }
 csv="$W/settled_clod_$N.csv"
 [ -f "$csv" ] || { echo "cg_settle: no $csv" >&2; exit 1; }
-b=($(sed -n 's/^box: //p' "$W/settled_clod_$N.box"))
+read -r -a b < <(sed -n 's/^box: //p' "$W/settled_clod_$N.box")
 end=$(/usr/bin/python3 -c "print($STEPS * 1e-5)")
 out=$(mktemp -d)
 for bin in "$@"; do
