@@ -1,8 +1,8 @@
 #!/bin/bash
 # Counts, not times: each Clod binary under cachegrind (instructions, cache misses, branch
 # mispredictions per function) on the bed that LIGGGHTS settled, tiled to N particles (default
-# 10000; run `BED=lig NS=10000 bash bench/run_settle.sh init settle tile` first), STEPS steps
-# (default 50), 1 thread. For changes smaller than the host's drift in wall time: the same binary
+# 10000; after `BED=lig bash bench/run_settle.sh init settle`, `BED=lig NS=10000 bash
+# bench/run_settle.sh tile` writes it), STEPS steps (default 50), 1 thread. For changes smaller than the host's drift in wall time: the same binary
 # gives the same counts. Cachegrind runs no AVX-512, so give portable builds (build/clod, not
 # build-native/clod); it also does not model the hardware's prefetcher or its branch predictor,
 # so read a change in counts as the direction of a change in time, and confirm it with
