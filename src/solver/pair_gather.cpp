@@ -27,12 +27,6 @@ namespace {
 
 #define CLOD_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq")))
 
-// How far ahead the gather asks for the partners' lines and the springs' (pairs). 32 and 48
-// partners ahead, or springs 64 ahead, did no better on the 200k bed (perf's share of the gather
-// against the law's).
-constexpr std::size_t kPartnersAhead = 16;
-constexpr std::size_t kSpringsAhead = 32;
-
 // Component c of eight Vec3s (or other records of `stride` doubles) at the indices idx.
 CLOD_AVX512 inline __m512d gather_field(__mmask8 mask, __m256i idx, const double* base) {
   return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), mask, idx, base, 8);
@@ -74,7 +68,7 @@ CLOD_AVX512 PairGatherProgress gather_pairs_vector(const PairGatherInput& in, st
     const auto valid = static_cast<__mmask8>((1u << count) - 1u);
     // The partners 16 pairs ahead, as the scalar gather asks for them: read through an index,
     // which the hardware prefetcher cannot follow.
-    for (std::size_t a = k + kPartnersAhead; a < k + kPartnersAhead + count && a < end; ++a) {
+    for (std::size_t a = k + 16; a < k + 16 + count && a < end; ++a) {
       const std::uint32_t ahead = in.partner[a];
       __builtin_prefetch(&in.position[ahead]);
       __builtin_prefetch(&in.velocity[ahead]);
@@ -84,9 +78,8 @@ CLOD_AVX512 PairGatherProgress gather_pairs_vector(const PairGatherInput& in, st
     }
     // The springs are read by gathers, which the hardware's stream prefetcher does not follow:
     // four groups ahead, two springs a line.
-    if (k + kSpringsAhead + 8 <= end) {
-      for (int line = 0; line < 4; ++line)
-        __builtin_prefetch(&in.spring[k + kSpringsAhead + 2 * line]);
+    if (k + 40 <= end) {
+      for (int line = 0; line < 4; ++line) __builtin_prefetch(&in.spring[k + 32 + 2 * line]);
     }
     const __m256i j = _mm256_maskz_loadu_epi32(valid, in.partner + k);
     const __m256i i = _mm256_maskz_loadu_epi32(valid, in.row_of + (k - in.first_pair));
