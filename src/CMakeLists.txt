@@ -12,7 +12,6 @@ add_library(clod_engine STATIC
   neighbor/neighbor_list.cpp
   neighbor/pair_history.cpp
   solver/simulation.cpp
-  solver/pair_gather.cpp
   solver/initial_state.cpp
   solver/simulation_checks.cpp
   solver/mesh_contacts.cpp

@@ -45,7 +45,6 @@ clod_test(neighbor_tests
 clod_test(solver_tests
   solver/determinism_test.cpp
   solver/pair_batch_test.cpp
-  solver/pair_gather_test.cpp
   solver/simulation_test.cpp
   solver/mesh_contact_test.cpp
   solver/run_checks_test.cpp

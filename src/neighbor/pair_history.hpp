@@ -63,8 +63,6 @@ class PairHistory {
            (!keep_rolling_ || is_zero(rolling_[k]));
   }
   const Spring* springs() const { return spring_.data(); }
-  /// Per entry: 1 where bonded(k).
-  const std::uint8_t* bonded_flags() const { return bonded_.data(); }
 
   /// Every entry whole, in order (a checkpoint's form).
   std::vector<ContactHistory> unpacked() const;

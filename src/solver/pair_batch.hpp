@@ -10,7 +10,6 @@
 
 #include "contact/contact_batch.hpp"
 #include "contact/pair_params.hpp"
-#include "solver/pair_gather.hpp"
 
 namespace clod {
 
@@ -78,28 +77,11 @@ class alignas(64) PairBatch {
   }
   void clear() { size_ = 0; }
 
-  /// Where the vector gather writes lanes from size() on (gather_pairs_vector), after
-  /// reserve_more() has made room for all it may write.
-  PairGatherOutput lanes_out() {
-    return {data_.data(), capacity_, pair_.data(), row_.data(), partner_.data()};
-  }
-  /// The lanes below `lanes` are filled (through lanes_out()), all with parameters `params`.
-  void adopt(const PairParams& params, std::size_t lanes) {
-    params_ = &params;
-    size_ = lanes;
-  }
-  /// The vector gather's scratch, kept with the thread's batch: each pair's row in a block, and
-  /// the pairs out of reach whose history must be emptied.
-  std::vector<std::uint32_t>& row_scratch() { return row_scratch_; }
-  std::vector<std::size_t>& clear_scratch() { return clear_scratch_; }
-
  private:
   std::vector<double> data_;  // field after field, capacity_ each
   std::vector<std::uint8_t> state_;
   std::vector<std::size_t> pair_;
   std::vector<std::uint32_t> row_, partner_;
-  std::vector<std::uint32_t> row_scratch_;
-  std::vector<std::size_t> clear_scratch_;
   std::size_t size_ = 0, capacity_ = 0;
   const PairParams* params_ = nullptr;
 };

@@ -69,8 +69,7 @@ Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<Plane
     : materials_(std::move(materials)),
       domain_(domain),
       walls_(std::move(walls)),
-      settings_(settings),
-      vector_gather_cpu_(pair_gather_available()) {
+      settings_(settings) {
   if (walls_.size() > kMaxWallPlanes) {
     throw InputError("walls: the scene has " + std::to_string(walls_.size()) +
                      " wall planes, Clod handles at most " + std::to_string(kMaxWallPlanes) +
@@ -229,7 +228,6 @@ void Simulation::rebuild(bool tools_stale) {
   pending_insertions_ = false;
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
   find_reduce_dependencies();
-  find_uniform_material();
   find_wall_candidates();
 }
 
@@ -302,14 +300,6 @@ void Simulation::compute_forces(double history_dt, bool kick) {
   reduce_forces(history_dt, kick);
 }
 
-void Simulation::find_uniform_material() {
-  const std::vector<int>& material = particles_.material;
-  const bool uniform =
-      !material.empty() &&
-      std::all_of(material.begin(), material.end(), [&](int m) { return m == material.front(); });
-  uniform_material_ = uniform ? material.front() : -1;
-}
-
 void Simulation::find_reduce_dependencies() {
   // Pair (i, j) is in row i < j, so the shares of a block's particles come from rows at or
   // before the block: the first such row is all the pair loop needs to know (see there).
@@ -359,13 +349,6 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   const std::size_t runs = (blocks + run - 1) / run;
   reduce_done_.assign(blocks, 0);
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
-  // One material for all and a law the batch covers: the vector gather, where the CPU has it.
-  vector_gather_params_ = nullptr;
-  if (vector_gather_cpu_ && settings_.vector_pair_gather && settings_.batched_pair_law &&
-      uniform_material_ >= 0) {
-    const PairParams& params = materials_.pair(uniform_material_, uniform_material_);
-    if (batch_law_covers(params)) vector_gather_params_ = &params;
-  }
   const bool single = threads == 1 || n <= kParallelMinimum;
   // Which reduce blocks the pair loop reduces on the way (see below), and which pair blocks'
   // shares are all read there, by the thread that filed them: those take a buffer of that
@@ -433,10 +416,6 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
 // it covers the pairs' models), and the results are filed in list order (file_pair_batch): the
 // same sums as one pair at a time.
 void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) {
-  if (vector_gather_params_ != nullptr) {
-    pair_block_vector(b, batch, history_dt);
-    return;
-  }
   const std::size_t n = particles_.size();
   const Particles& p = particles_;
   PairHistory& history = neighbors_.history();
@@ -525,65 +504,6 @@ void Simulation::pair_block(std::size_t b, PairBatch& batch, double history_dt) 
       lane[kBatchXiz * stride] = h.tangential.z;
       lane[kBatchRoot * stride] = h.jkr_root;
     }
-    if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
-  }
-  if (batch.size() > 0) file_pair_batch(batch, b, history_dt);
-}
-
-// The pair loop over the rows of block b, gathered eight pairs at a time across rows
-// (gather_pairs_vector): the lanes, and so the sums, of pair_block, in the same order. A batch
-// is filed once it holds kFlushLanes lanes, which may split a row between two batches: its row
-// sums are zeroed for the whole block first, and filing adds them in list order either way.
-void Simulation::pair_block_vector(std::size_t b, PairBatch& batch, double history_dt) {
-  const std::size_t n = particles_.size();
-  const std::size_t row_first = b * PairShares::kRows;
-  const std::size_t row_last = std::min(n, row_first + PairShares::kRows);
-  if (row_first >= row_last) return;
-  Particles& p = particles_;
-  const auto first = static_cast<std::ptrdiff_t>(row_first);
-  const auto last = static_cast<std::ptrdiff_t>(row_last);
-  std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
-  std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
-  std::fill(p.rolling_resistance.begin() + first, p.rolling_resistance.begin() + last, 0.0);
-  const std::size_t pair_first = neighbors_.row_begin(row_first);
-  const std::size_t pair_last = neighbors_.row_end(row_last - 1);
-  std::vector<std::uint32_t>& row_of = batch.row_scratch();
-  row_of.resize(pair_last - pair_first);
-  for (std::size_t i = row_first; i < row_last; ++i) {
-    std::fill(row_of.begin() + static_cast<std::ptrdiff_t>(neighbors_.row_begin(i) - pair_first),
-              row_of.begin() + static_cast<std::ptrdiff_t>(neighbors_.row_end(i) - pair_first),
-              static_cast<std::uint32_t>(i));
-  }
-  PairHistory& history = neighbors_.history();
-  const PairParams& params = *vector_gather_params_;
-  PairGatherInput in;
-  in.position = p.position.data();
-  in.velocity = p.velocity.data();
-  in.spin = p.angular_velocity.data();
-  in.radius = p.radius.data();
-  in.mass = p.mass.data();
-  in.partner = neighbors_.partners();
-  in.spring = history.springs();
-  in.bonded = history.bonded_flags();
-  in.row_of = row_of.data();
-  in.first_pair = pair_first;
-  in.reach_extra = params.cohesion == CohesionModel::kNone ? 0.0 : cohesive_gap_bound_;
-  for (int a = 0; a < 3; ++a) {
-    in.periodic_length[a] = domain_.periodic[a] ? domain_.length(a) : 0.0;
-  }
-  std::vector<std::size_t>& to_clear = batch.clear_scratch();
-  for (std::size_t k = pair_first; k < pair_last;) {
-    // Room for a full batch and the eight lanes the last group of pairs may write beyond it.
-    batch.reserve_more(PairBatch::kFlushLanes + 8);
-    to_clear.clear();
-    const PairGatherProgress done = gather_pairs_vector(
-        in, k, pair_last, batch.lanes_out(), batch.size(), PairBatch::kFlushLanes, to_clear);
-    for (std::size_t gone : to_clear) {
-      history.clear(gone);
-      pair_shares_.clear(neighbors_.incoming_slot(gone));
-    }
-    batch.adopt(params, done.lanes);
-    k = done.next_pair;
     if (batch.size() >= PairBatch::kFlushLanes) file_pair_batch(batch, b, history_dt);
   }
   if (batch.size() > 0) file_pair_batch(batch, b, history_dt);
@@ -986,7 +906,6 @@ void Simulation::restore_state(SimulationState state) {
   cohesive_gap_bound_ = materials_.max_cohesive_gap(r_max);
   pair_shares_.reset(particles_.size(), neighbors_.pair_count());
   find_reduce_dependencies();
-  find_uniform_material();
   pending_insertions_ = false;
   initialized_ = true;
   find_wall_candidates();  // from the restored reference positions: the list's own

@@ -131,8 +131,6 @@ class Simulation {
 
   /// Number of particle-particle and particle-wall contacts acting now.
   std::size_t active_pair_contacts() const;
-  /// Whether the last pair loop gathered its pairs eight at a time (pair_gather.hpp).
-  bool used_vector_gather() const { return vector_gather_params_ != nullptr; }
   std::size_t active_wall_contacts() const;
   /// Translational plus rotational kinetic energy (J).
   double kinetic_energy() const;
@@ -169,16 +167,11 @@ class Simulation {
   /// The pair loop, which also reduces each block of particles whose shares are all filed.
   void compute_pair_forces(double history_dt, bool kick);
   void pair_block(std::size_t block, PairBatch& batch, double history_dt);
-  /// The same, the batches gathered eight pairs at a time (pair_gather.hpp): when
-  /// vector_gather_params_ is set.
-  void pair_block_vector(std::size_t block, PairBatch& batch, double history_dt);
   /// The blocks the pair loop left, then reduced one by one (reduce_block).
   void reduce_forces(double history_dt, bool kick);
   void reduce_block(std::size_t block, double history_dt, bool kick);
   /// reduce_first_row_ from the list (after a rebuild or a restore).
   void find_reduce_dependencies();
-  /// uniform_material_ from the particles (after a rebuild or a restore).
-  void find_uniform_material();
   /// The law over one thread's batch of pairs in reach, and their results filed in list order.
   void file_pair_batch(PairBatch& batch, std::size_t block, double history_dt);
   /// Marks, per particle, the walls it can reach before the next rebuild (from the reference
@@ -232,11 +225,6 @@ class Simulation {
   std::vector<std::vector<std::size_t>> pooled_live_;
   std::vector<std::size_t> reduce_waiting_;
   double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
-  // The material of every particle, or -1 when they have several (or none): from the last
-  // rebuild. This step's pair parameters for the vector gather, or nullptr for the scalar one.
-  int uniform_material_ = -1;
-  const PairParams* vector_gather_params_ = nullptr;
-  bool vector_gather_cpu_ = false;  // pair_gather_available(), asked once
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).

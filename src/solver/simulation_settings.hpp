@@ -27,10 +27,6 @@ struct SimulationSettings {
   /// covers their models (src/contact/contact_batch.hpp). false: the scalar law, one pair at a
   /// time, which gives the same doubles (tests/solver/pair_batch_test.cpp); kept as the reference.
   bool batched_pair_law = true;
-  /// With the batched law, and where the CPU has AVX-512 and all particles one material, the
-  /// pair loop gathers its batches eight pairs at a time (src/solver/pair_gather.hpp). false:
-  /// one pair at a time, which fills the same lanes (tests/solver/pair_gather_test.cpp).
-  bool vector_pair_gather = true;
 };
 
 }  // namespace clod

@@ -10,12 +10,11 @@
 namespace clod::test {
 
 /// `count` spheres of radius 0.8-1.2 mm placed at random (seed `seed`) in a `width` x `width`
-/// x `depth` box above a soil floor, falling at `velocity`; `batched_pair_law` and
-/// `vector_pair_gather` as in SimulationSettings.
+/// x `depth` box above a soil floor, falling at `velocity`; `batched_pair_law` as in
+/// SimulationSettings.
 inline std::unique_ptr<Simulation> falling_bed(std::size_t count, double width, double depth,
                                                std::uint64_t seed, Vec3 velocity,
-                                               bool batched_pair_law = true,
-                                               bool vector_pair_gather = true) {
+                                               bool batched_pair_law = true) {
   Interaction in;
   in.restitution = 0.4;
   in.static_friction = 0.5;
@@ -27,8 +26,7 @@ inline std::unique_ptr<Simulation> falling_bed(std::size_t count, double width, 
   d.max = {width, width, 0.2};
   d.periodic = {true, true, false};
   std::vector<PlaneWall> walls{{{0, 0, 0}, {0, 0, 1}, 0, 0, {}}};
-  auto sim = make_simulation({soil()}, in, walls, 2e-5, {0, 0, -9.81}, d, batched_pair_law,
-                             vector_pair_gather);
+  auto sim = make_simulation({soil()}, in, walls, 2e-5, {0, 0, -9.81}, d, batched_pair_law);
   BoxFillRequest fill;
   fill.min = {0, 0, 0};
   fill.max = {width, width, depth};

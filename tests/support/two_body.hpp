@@ -26,8 +26,7 @@ inline std::unique_ptr<Simulation> make_simulation(std::vector<Material> materia
                                                    const Interaction& interaction,
                                                    std::vector<PlaneWall> walls, double dt,
                                                    Vec3 gravity = {}, Domain domain = {},
-                                                   bool batched_pair_law = true,
-                                                   bool vector_pair_gather = true) {
+                                                   bool batched_pair_law = true) {
   MaterialTable table(materials);
   for (int a = 0; a < table.size(); ++a)
     for (int b = a; b < table.size(); ++b) table.set_interaction(a, b, interaction);
@@ -35,7 +34,6 @@ inline std::unique_ptr<Simulation> make_simulation(std::vector<Material> materia
   settings.time_step = dt;
   settings.gravity = gravity;
   settings.batched_pair_law = batched_pair_law;
-  settings.vector_pair_gather = vector_pair_gather;
   return std::make_unique<Simulation>(std::move(table), domain, std::move(walls), settings);
 }
 
