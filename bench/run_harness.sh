@@ -2,14 +2,15 @@
 # Every figure of issue 11 in one run, one after the other, on this machine (bench/RESULTS.md):
 #   1. the 200k bed LIGGGHTS settled, Clod and LIGGGHTS on 1 and 2 cores, fastest of REPEAT rounds;
 #   2. the study's full-scale funnel to rest, and its cohesionless 1e-5 s variant (run_study.sh);
+#      then LIGGGHTS on the peers' funnel, cohesionless (`peers`: run_study.sh lig, about 20 min);
 #   3. the scaling table, 10k to 1M particles, Clod on 1 and 2 threads;
 #   4. one pass of the full-size bin (scenes/holeform/study.yaml), after its bed: the bed is built
 #      in BIN_OUT unless one is there already (then only the pass is timed; the bed's own figure
 #      is that of the run that built it).
-#   bash bench/run_harness.sh            (nothing else should run meanwhile: about 1 hour with a
-#                                         bed in BIN_OUT, 2.5-3 hours without, on 2 cores)
+#   bash bench/run_harness.sh            (nothing else should run meanwhile: about 1.5 hours with
+#                                         a bed in BIN_OUT, 3-3.5 hours without, on 2 cores)
 #   env: CLOD=(built here, native)  REPEAT=3  BIN_OUT=bench/work/study/bin  STAGES="bed funnel
-#        scaling bin"  LOG=bench/work/harness.log (each stage's start and end, UTC)
+#        peers scaling bin"  LOG=bench/work/harness.log (each stage's start and end, UTC)
 # Each stage's own table is where its script writes it; the log says when each one ran, so that a
 # ratio is known to come from this run.
 set -u
@@ -19,7 +20,7 @@ ROOT="$(dirname "$BENCH")"
 CLOD="${CLOD:-}"
 [ -n "$CLOD" ] && [ "${CLOD#/}" = "$CLOD" ] && CLOD="$PWD/$CLOD"
 REPEAT="${REPEAT:-3}"
-STAGES="${STAGES:-bed funnel scaling bin}"
+STAGES="${STAGES:-bed funnel peers scaling bin}"
 LOG="${LOG:-$BENCH/work/harness.log}"
 mkdir -p "$(dirname "$LOG")"
 # shellcheck source=bench/native_clod.sh
@@ -36,13 +37,15 @@ for stage in $STAGES; do
     BED=lig NS=200000 CODES="clod lig" NPS="1 2" REPEAT=$REPEAT bash "$BENCH/run_settle.sh" bench table ;;
   funnel)
     bash "$BENCH/run_study.sh" funnel ;;
+  peers)
+    bash "$BENCH/run_study.sh" lig ;;
   scaling)
     BED=lig NS="10000 50000 200000 1000000" CODES=clod NPS="1 2" NWARM=300 NBENCH=700 REPEAT=$REPEAT \
       WORK="$BENCH/work-scaling" bash "$BENCH/run_settle.sh" bench table ;;
   bin)
     bash "$BENCH/run_study.sh" bin ;;
   *)
-    stamp "unknown stage $stage (bed funnel scaling bin)"; exit 1 ;;
+    stamp "unknown stage $stage (bed funnel peers scaling bin)"; exit 1 ;;
   esac || { stamp "$stage: failed"; exit 1; }
   stamp "$stage: done"
 done

@@ -145,7 +145,9 @@ for r in rows:
     lines.append(f"| {r['case']} | {r['code']} | {r['variant']} | {r['ranks']} | {r['particles']:,} | "
                  f"{r['time_step']:.3g} | {r['steps']:,} | {r['simulated']:.2f} | {r['wall']:.0f} | {per:.0f} | "
                  f"{r['particle_steps_per_second']:.3g} | {r['peak_rss_mib']:.0f} |")
-ref = {r["case"]: r for r in rows}
+# The peers' rows share their case (peers/repose): LIGGGHTS is found by its code.
+ref = {r["case"]: r for r in rows if not r["code"].startswith(("LIGGGHTS", "LAMMPS"))}
+ref.update({"lig": r for r in rows if r["code"].startswith("LIGGGHTS")})
 if "funnel-peerdt" in ref and "lig" in ref:
     a, b = ref["funnel-peerdt"], ref["lig"]
     lines += ["", f"Same work per particle-step (cohesionless, 1e-5 s): Clod / LIGGGHTS = "
