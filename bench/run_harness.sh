@@ -23,6 +23,20 @@ REPEAT="${REPEAT:-3}"
 STAGES="${STAGES:-bed funnel peers scaling bin}"
 LOG="${LOG:-$BENCH/work/harness.log}"
 mkdir -p "$(dirname "$LOG")"
+# `clod holeform` keeps a finished pass, and the bin stage would then report an old pass as this
+# run's: say so before the first stage rather than after the others.
+BIN_OUT="${BIN_OUT:-$BENCH/work/study/bin}"
+BIN_DEVICE="${BIN_DEVICE:-square}"
+export BIN_OUT BIN_DEVICE
+case " $STAGES " in *" bin "*)
+  for pass in blank "$BIN_DEVICE"; do
+    if [ -e "$BIN_OUT/$pass/run.json" ]; then
+      echo "run_harness: $BIN_OUT/$pass holds a finished pass, which the bin stage would not time" \
+           "again: move it away (the bed in $BIN_OUT/bed may stay), or give another BIN_OUT" >&2
+      exit 1
+    fi
+  done ;;
+esac
 # shellcheck source=bench/native_clod.sh
 . "$BENCH/native_clod.sh"
 [ -z "$CLOD" ] && CLOD=$(native_clod run_harness)
