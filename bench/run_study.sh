@@ -36,6 +36,7 @@ PY=/usr/bin/python3
 W="$WORK/study"
 mkdir -p "$W"
 die() { echo "run_study: $*" >&2; exit 1; }
+# shellcheck source=bench/native_clod.sh
 . "$BENCH/native_clod.sh"
 case " $STAGES " in *" funnel "*|*" bin "*) [ -z "$CLOD" ] && CLOD=$(native_clod run_study) ;; esac
 
@@ -74,6 +75,7 @@ peer_run() {  # CODE COHESION
   fi
   local dir="$W/peers"
   [ -d "$dir/repose" ] || { mkdir -p "$dir" && cp -r "$PEERS/repose" "$PEERS/common" "$dir/"; }
+  # shellcheck disable=SC2086  # PEER_ARGS is a list of arguments
   (cd "$dir/repose" && { [ -f fill.data ] || $PY make_fill.py > /dev/null; } &&
      /usr/bin/time -v -o "$W/$code.wall" bash run_repose.sh "$code" "$THREADS" "$coh" $PEER_ARGS > "$W/$code.log" 2>&1) ||
     die "$code failed; see $W/$code.log"
