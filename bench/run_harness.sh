@@ -2,7 +2,7 @@
 # Every figure of issue 11 in one run, one after the other, on this machine (bench/RESULTS.md):
 #   1. the 200k bed LIGGGHTS settled, Clod and LIGGGHTS on 1 and 2 cores, fastest of REPEAT rounds;
 #   2. the study's full-scale funnel to rest, and its cohesionless 1e-5 s variant (run_study.sh);
-#      then LIGGGHTS on the peers' funnel, cohesionless (`peers`: run_study.sh lig, about 20 min);
+#      then LIGGGHTS on the peers' funnel, cohesionless (`peers`: run_study.sh lig, 10–20 min);
 #   3. the scaling table, 10k to 1M particles, Clod on 1 and 2 threads;
 #   4. one pass of the full-size bin (scenes/holeform/study.yaml), after its bed: the bed is built
 #      in BIN_OUT unless one is there already (then only the pass is timed; the bed's own figure
