@@ -7,6 +7,7 @@
 #   4. one pass of the full-size bin (scenes/holeform/study.yaml), after its bed: the bed is built
 #      in BIN_OUT unless one is there already (then only the pass is timed; the bed's own figure
 #      is that of the run that built it).
+#   0. on a fresh clone, first: the 10k bed settled by LIGGGHTS (untimed) and tiled for 1 and 3;
 #   bash bench/run_harness.sh            (nothing else should run meanwhile: about 1.5 hours with
 #                                         a bed in BIN_OUT, 3-3.5 hours without, on 2 cores)
 #   env: CLOD=(built here, native)  REPEAT=3  BIN_OUT=bench/work/study/bin  STAGES="bed funnel
@@ -43,7 +44,32 @@ esac
 [ -x "$CLOD" ] || { echo "run_harness: no Clod binary at '$CLOD'" >&2; exit 1; }
 export CLOD
 stamp() { echo "$(date -u +%FT%TZ) $*" | tee -a "$LOG"; }
+# The bed and scaling stages time the 10k bed LIGGGHTS settled, tiled. A fresh clone has none:
+# settle it once (LIGGGHTS, 1 rank, 0.8 s: untimed, about 5 minutes) and tile it for both stages'
+# folders, the scaling stage's from the same settled bed.
+SETTLED="$BENCH/work/settle-ligbed/settled_lig_10000.dump"
+SCALING_NS="10000 50000 200000 1000000"
+prepare_beds() {
+  if [ ! -f "$SETTLED" ]; then
+    stamp "prepare: settling the 10k bed with LIGGGHTS (untimed)"
+    BED=lig NS=200000 CODES="clod lig" bash "$BENCH/run_settle.sh" init settle tile || return 1
+  fi
+  [ -f "$SETTLED" ] || { stamp "prepare: LIGGGHTS left no $SETTLED"; return 1; }
+  local scaling="$BENCH/work-scaling/settle-ligbed" n
+  for n in $SCALING_NS; do
+    [ -f "$scaling/settled_clod_$n.csv" ] && continue
+    stamp "prepare: tiling the settled bed for the scaling stage"
+    mkdir -p "$scaling" && ln -sf "$SETTLED" "$scaling/settled_lig_10000.dump" &&
+      BED=lig NS="$SCALING_NS" CODES=clod WORK="$BENCH/work-scaling" bash "$BENCH/run_settle.sh" init &&
+      BED=lig NS="$SCALING_NS" CODES="lig clod" WORK="$BENCH/work-scaling" bash "$BENCH/run_settle.sh" tile ||
+      return 1
+    break
+  done
+}
 stamp "harness start: $CLOD ($("$CLOD" --version 2>/dev/null | head -1)), $(nproc) cores"
+case " $STAGES " in *" bed "*|*" scaling "*)
+  prepare_beds || { stamp "prepare: failed"; exit 1; } ;;
+esac
 for stage in $STAGES; do
   stamp "$stage: start"
   case $stage in

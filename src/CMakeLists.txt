@@ -5,6 +5,7 @@ add_subdirectory(geometry)
 add_library(clod_engine STATIC
   particles/particles.cpp
   particles/size_distribution.cpp
+  particles/placement_grid.cpp
   particles/box_fill.cpp
   particles/factory.cpp
   contact/material_table.cpp

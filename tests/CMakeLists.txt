@@ -31,6 +31,7 @@ clod_test(validation_tests
 )
 clod_test(particles_tests
   particles/factory_test.cpp
+  particles/placement_grid_test.cpp
   particles/size_distribution_test.cpp
 )
 clod_test(motion_tests

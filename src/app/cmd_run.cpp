@@ -51,11 +51,8 @@ std::string utc_now() {
 }
 
 nlohmann::json timers_json(const PhaseTimers& t) {
-  return {{"neighbor", t.neighbor},
-          {"pair_forces", t.pair_forces},
-          {"reduce", t.reduce},
-          {"integrate", t.integrate},
-          {"output", t.output}};
+  return {{"neighbor", t.neighbor},   {"pair_forces", t.pair_forces}, {"reduce", t.reduce},
+          {"integrate", t.integrate}, {"output", t.output},           {"insert", t.insert}};
 }
 
 nlohmann::json state_json(const Simulation& sim) {

@@ -1,77 +1,11 @@
 #include "particles/box_fill.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <random>
 
+#include "particles/placement_grid.hpp"
+
 namespace clod {
-
-namespace {
-
-/// Dense grid over the fill box (plus a margin), cells at least one largest diameter wide.
-class PlacementGrid {
- public:
-  PlacementGrid(const Vec3& lo, const Vec3& hi, double cell, std::size_t expected) {
-    cell_ = cell;
-    for (int a = 0; a < 3; ++a) {
-      origin_[a] = lo[a] - cell;
-      dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / cell)) + 3;
-    }
-    // Coarsen until the grid is at most a few cells per expected sphere.
-    while (static_cast<double>(dims_[0]) * dims_[1] * dims_[2] > 8.0 * expected + 4096.0) {
-      cell_ *= 1.5;
-      for (int a = 0; a < 3; ++a)
-        dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / cell_)) + 3;
-    }
-    cells_.resize(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]);
-  }
-
-  void insert(const Vec3& x, double r) {
-    const int c = index(x);
-    if (c < 0) return;
-    cells_[static_cast<std::size_t>(c)].push_back(static_cast<std::uint32_t>(centres_.size()));
-    centres_.push_back(x);
-    radii_.push_back(r);
-  }
-
-  bool free(const Vec3& x, double r) const {
-    int base[3];
-    for (int a = 0; a < 3; ++a) base[a] = static_cast<int>(std::floor((x[a] - origin_[a]) / cell_));
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = base[0] + dx, cy = base[1] + dy, cz = base[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims_[0] || cy >= dims_[1] || cz >= dims_[2])
-            continue;
-          for (std::uint32_t k :
-               cells_[static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx)]) {
-            const double reach = r + radii_[k];
-            if (norm2(x - centres_[k]) < reach * reach) return false;
-          }
-        }
-    return true;
-  }
-
- private:
-  int index(const Vec3& x) const {
-    int c[3];
-    for (int a = 0; a < 3; ++a) {
-      c[a] = static_cast<int>(std::floor((x[a] - origin_[a]) / cell_));
-      if (c[a] < 0 || c[a] >= dims_[a]) return -1;
-    }
-    return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
-  }
-
-  double cell_ = 1.0;
-  Vec3 origin_;
-  std::array<int, 3> dims_{};
-  std::vector<std::vector<std::uint32_t>> cells_;
-  std::vector<Vec3> centres_;
-  std::vector<double> radii_;
-};
-
-}  // namespace
 
 BoxFillResult fill_box(const BoxFillRequest& request, std::span<const Vec3> existing_centres,
                        std::span<const double> existing_radii) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "particles/placement_grid.hpp"
+
 namespace clod {
 
 ParticleFactory::ParticleFactory(FactorySpec spec)
@@ -85,24 +87,27 @@ std::vector<ParticleSpec> ParticleFactory::due(double t, std::span<const Vec3> e
     lo.z = spec_.min.z - r_max;
     hi = {spec_.max.x, spec_.max.y, spec_.min.z + r_max};
   }
+  // Every sphere that can reach into the region, and those placed now, in a grid: a test per
+  // attempt against the spheres of 27 cells instead of all of them. A box that waits for room
+  // (the layers of a bed, every step until the soil below has settled) made the old scan over
+  // every nearby sphere, for every attempt, a serial part of each step.
   const double reach = r_max + existing_max;
-  std::vector<Vec3> near_x;
-  std::vector<double> near_r;
+  std::vector<std::size_t> near;
   for (std::size_t k = 0; k < existing_centres.size(); ++k) {
     const Vec3& x = existing_centres[k];
     if (x.x > lo.x - reach && x.x < hi.x + reach && x.y > lo.y - reach && x.y < hi.y + reach &&
         x.z > lo.z - reach && x.z < hi.z + reach) {
-      near_x.push_back(x);
-      near_r.push_back(existing_radii[k]);
+      near.push_back(k);
     }
   }
-  auto overlaps = [&](const Vec3& x, double r) {
-    for (std::size_t k = 0; k < near_x.size(); ++k) {
-      const double d = r + near_r[k];
-      if (norm2(x - near_x[k]) < d * d) return true;
-    }
-    return false;
-  };
+  // How many this batch may add at most: the grid's size hint (its cells and its arrays).
+  const double left = spec_.mass > 0.0 ? std::max(0.0, spec_.mass - inserted_mass_) /
+                                             particle_mass(spec_.size.min_radius())
+                                       : static_cast<double>(spec_.count - inserted_);
+  const double hint = left >= 0.0 ? std::min({left, budget_count, 1.0e6}) : 0.0;
+  PlacementGrid grid(lo, hi, 2.0 * std::max(r_max, existing_max),
+                     near.size() + static_cast<std::size_t>(hint) + 1);
+  for (std::size_t k : near) grid.insert(existing_centres[k], existing_radii[k]);
   std::size_t placed_now = 0;
   double mass_now = 0.0;
   while (!finished()) {
@@ -114,10 +119,9 @@ std::vector<ParticleSpec> ParticleFactory::due(double t, std::span<const Vec3> e
     bool placed = false;
     for (int attempt = 0; attempt < spec_.attempts_per_particle && !placed; ++attempt) {
       const Vec3 x = sample_point(r);
-      if (overlaps(x, r) || (free_space && !free_space(x, r))) continue;
+      if (!grid.free(x, r) || (free_space && !free_space(x, r))) continue;
       out.push_back({x, spec_.velocity, {}, r, spec_.material, spec_.tag});
-      near_x.push_back(x);
-      near_r.push_back(r);
+      grid.insert(x, r);
       placed = true;
     }
     if (!placed) break;  // the region is full for now: try again next batch

@@ -10,6 +10,7 @@ struct PhaseTimers {
   double reduce = 0.0;       ///< per-particle sums, wall contacts and the closing half kick (s)
   double integrate = 0.0;    ///< opening half kick, drift and the displacement check (s)
   double output = 0.0;       ///< writers (s)
+  double insert = 0.0;       ///< factories placing new particles (s)
 };
 
 /// Adds the lifetime of the scope to one PhaseTimers field.

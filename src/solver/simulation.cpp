@@ -846,6 +846,7 @@ Wrench Simulation::mesh_wrench(std::size_t m) const {
 }
 
 void Simulation::insert_due_particles() {
+  ScopedPhase phase(timers_.insert);
   // Factories stalled this long have a full or blocked region: a clear error beats a run that
   // silently never gets its particles.
   constexpr int kMaxStalledBatches = 50;

@@ -47,6 +47,7 @@ TEST(RunCommand, HeadOnGlassSceneRunsAsWritten) {
   EXPECT_TRUE(record.contains("scene_digest"));
   EXPECT_TRUE(record.contains("clod_version"));
   EXPECT_TRUE(record["phase_seconds"].contains("pair_forces"));
+  EXPECT_TRUE(record["phase_seconds"].contains("insert"));
   EXPECT_GT(record["rayleigh_time"].get<double>(), 0.0);
   // The process's peak memory: more than the binary alone, far less than a large run.
   EXPECT_GT(record["memory"]["peak_rss_bytes"].get<double>(), 1e6);

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "support/two_body.hpp"
 
@@ -68,6 +70,34 @@ TEST(ParticleFactory, CountAtOnceInABox) {
       EXPECT_GE(p.position[a] - p.radius, 0.0);
       EXPECT_LE(p.position[a] + p.radius, 0.02);
     }
+  }
+}
+
+TEST(ParticleFactory, BoxWaitingForRoomAvoidsTheSpheresAlreadyThere) {
+  // The layers of a bed: a box asked for more than fits around the soil already in it (some of
+  // that soil just outside the box, its surface inside) places what fits, clear of all of it.
+  FactorySpec spec = disc_pour();
+  spec.region = FactorySpec::Region::kBox;
+  spec.min = {0, 0, 0};
+  spec.max = {0.02, 0.02, 0.01};
+  spec.count = 2000;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int k = 0; k < 400; ++k) {
+    x.push_back({-1e-3 + 0.022 * unit(rng), -1e-3 + 0.022 * unit(rng), -1e-3 + 0.012 * unit(rng)});
+    r.push_back(0.9e-3 + 0.2e-3 * unit(rng));
+  }
+  ParticleFactory factory(spec);
+  const auto placed = factory.due(0.0, x, r, {});
+  EXPECT_GT(placed.size(), 50u);
+  EXPECT_FALSE(factory.finished());
+  for (std::size_t a = 0; a < placed.size(); ++a) {
+    for (std::size_t k = 0; k < x.size(); ++k)
+      ASSERT_GE(norm(placed[a].position - x[k]), placed[a].radius + r[k]) << a << " on " << k;
+    for (std::size_t b = 0; b < a; ++b)
+      ASSERT_GE(norm(placed[a].position - placed[b].position), placed[a].radius + placed[b].radius);
   }
 }
 
