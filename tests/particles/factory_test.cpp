@@ -26,6 +26,15 @@ FactorySpec disc_pour() {
   return f;
 }
 
+FactorySpec box_at_once(const Vec3& max, std::size_t count) {
+  FactorySpec f = disc_pour();
+  f.region = FactorySpec::Region::kBox;
+  f.min = {0, 0, 0};
+  f.max = max;
+  f.count = count;
+  return f;
+}
+
 TEST(ParticleFactory, MassTargetIsMetWithinHalfAParticle) {
   FactorySpec spec = disc_pour();
   spec.mass = 0.005;
@@ -56,12 +65,7 @@ TEST(ParticleFactory, MassTargetIsMetWithinHalfAParticle) {
 }
 
 TEST(ParticleFactory, CountAtOnceInABox) {
-  FactorySpec spec = disc_pour();
-  spec.region = FactorySpec::Region::kBox;
-  spec.min = {0, 0, 0};
-  spec.max = {0.02, 0.02, 0.02};
-  spec.count = 300;
-  ParticleFactory factory(spec);
+  ParticleFactory factory(box_at_once({0.02, 0.02, 0.02}, 300));
   const auto placed = factory.due(0.0, {}, {}, {});
   EXPECT_EQ(placed.size(), 300u);
   EXPECT_TRUE(factory.finished());
@@ -76,11 +80,6 @@ TEST(ParticleFactory, CountAtOnceInABox) {
 TEST(ParticleFactory, BoxWaitingForRoomAvoidsTheSpheresAlreadyThere) {
   // The layers of a bed: a box asked for more than fits around the soil already in it (some of
   // that soil just outside the box, its surface inside) places what fits, clear of all of it.
-  FactorySpec spec = disc_pour();
-  spec.region = FactorySpec::Region::kBox;
-  spec.min = {0, 0, 0};
-  spec.max = {0.02, 0.02, 0.01};
-  spec.count = 2000;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Vec3> x;
@@ -89,7 +88,7 @@ TEST(ParticleFactory, BoxWaitingForRoomAvoidsTheSpheresAlreadyThere) {
     x.push_back({-1e-3 + 0.022 * unit(rng), -1e-3 + 0.022 * unit(rng), -1e-3 + 0.012 * unit(rng)});
     r.push_back(0.9e-3 + 0.2e-3 * unit(rng));
   }
-  ParticleFactory factory(spec);
+  ParticleFactory factory(box_at_once({0.02, 0.02, 0.01}, 2000));
   const auto placed = factory.due(0.0, x, r, {});
   EXPECT_GT(placed.size(), 50u);
   EXPECT_FALSE(factory.finished());
