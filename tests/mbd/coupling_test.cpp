@@ -12,13 +12,14 @@
 
 #include "geometry/shapes.hpp"
 #include "mbd/coupling.hpp"
+#include "support/scratch_path.hpp"
 #include "support/two_body.hpp"
 
 namespace clod {
 namespace {
 
 std::string write_mjcf(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
+  const std::filesystem::path path = test::scratch_path(name);
   std::ofstream(path) << text;
   return path.string();
 }

@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/scratch_path.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,9 +33,7 @@ std::string read_text(const fs::path& p) {
 std::string run(const std::string& args, int& status) {
   // One log per call and test: ctest runs the tests of this file in parallel processes.
   static int calls = 0;
-  const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path log =
-      fs::path(testing::TempDir()) / (test + "_" + std::to_string(++calls) + ".log");
+  const fs::path log = clod::test::scratch_path(std::to_string(++calls) + ".log");
   const std::string command =
       std::string(CLOD_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   status = std::system(command.c_str());
@@ -46,7 +46,7 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 TEST(HoleformCommand, TinyBedEndToEnd) {
-  const fs::path out = fs::path(testing::TempDir()) / "holeform_tiny";
+  const fs::path out = clod::test::scratch_path("holeform_tiny");
   fs::remove_all(out);
   const std::string experiment =
       std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
@@ -159,17 +159,18 @@ TEST(HoleformCommand, TinyBedEndToEnd) {
 }
 
 TEST(HoleformCommand, BadExperimentNamesTheKey) {
-  const fs::path file = fs::path(testing::TempDir()) / "bad_holeform.yaml";
+  const fs::path file = clod::test::scratch_path("bad_holeform.yaml");
   std::ofstream(file) << "bed: " << CLOD_SOURCE_DIR << "/tests/mbd/data/tiny_bed.yaml\n"
                       << "seeder: {tip_radius: 0.3, wheel_speed: 2}\n";
   int status = 0;
-  std::string log =
-      run("holeform " + file.string() + " --out " + testing::TempDir() + "/bad", status);
+  std::string log = run(
+      "holeform " + file.string() + " --out " + clod::test::scratch_path("bad").string(), status);
   EXPECT_NE(status, 0);
   EXPECT_NE(log.find("wheel_speed"), std::string::npos) << log;
   std::ofstream(file) << "bed: " << CLOD_SOURCE_DIR << "/tests/mbd/data/tiny_bed.yaml\n"
                       << "seeder: {insertion_depth: 0.09}\n";
-  log = run("holeform " + file.string() + " --out " + testing::TempDir() + "/bad", status);
+  log = run("holeform " + file.string() + " --out " + clod::test::scratch_path("bad").string(),
+            status);
   EXPECT_NE(status, 0);
   EXPECT_NE(log.find("insertion_depth"), std::string::npos) << log;
 }
@@ -178,7 +179,7 @@ TEST(HoleformCommand, StlDeviceInAResizedBin) {
   // A punch of one's own (here the cone, written by clod shape in millimetres) in a bin the
   // experiment makes smaller than the bed scene's: the bed is built from the resized scene, the
   // pass reads the device's mesh from its folder, and a changed bin builds a new bed.
-  const fs::path dir = fs::path(testing::TempDir()) / "holeform_stl";
+  const fs::path dir = clod::test::scratch_path("holeform_stl");
   fs::remove_all(dir);
   fs::create_directories(dir);
   int status = 0;
@@ -247,7 +248,7 @@ TEST(HoleformCommand, AnInterruptedBedResumesFromItsCheckpoint) {
   // and ends where an uninterrupted build ends, bit for bit. The interruption is made as a kill
   // leaves it: a run folder whose run.json still says "running", with a checkpoint at 0.25 s
   // and a particles.csv that stops before the bed is at rest.
-  const fs::path dir = fs::path(testing::TempDir()) / "holeform_resume";
+  const fs::path dir = clod::test::scratch_path("holeform_resume");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string bed = std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_bed.yaml";
@@ -295,7 +296,7 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
   // --replicates 2: the experiment folder is replicate 1 (the bed scene's seed, 5), replicate-2
   // has a bed of seed 6; the metrics give both, the orderings judge their means, the report has
   // the orderings figure, and a second call runs nothing again.
-  const fs::path out = fs::path(testing::TempDir()) / "holeform_replicates";
+  const fs::path out = clod::test::scratch_path("holeform_replicates");
   fs::remove_all(out);
   const std::string experiment =
       std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
@@ -387,7 +388,7 @@ TEST(HoleformCommand, ReplicatesAreBedsOfSuccessiveSeeds) {
 TEST(HoleformCommand, SensitivityRunsADesignOverTheUnknownsAndTheMainJobPrintsIt) {
   // Two unknowns: a 2^2 design, four comparisons over the experiment's one bed; the verdicts
   // count the points where each ordering held, and a plain run afterwards prints them.
-  const fs::path out = fs::path(testing::TempDir()) / "holeform_sensitivity";
+  const fs::path out = clod::test::scratch_path("holeform_sensitivity");
   fs::remove_all(out);
   const std::string experiment =
       std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";
@@ -435,7 +436,7 @@ TEST(HoleformCommand, APassWithVtkFramesIsAnimatedByParaView) {
   // installed (it is optional: apt-get install paraview xvfb).
   if (std::system("command -v pvpython > /dev/null && command -v xvfb-run > /dev/null") != 0)
     GTEST_SKIP() << "pvpython or xvfb-run not installed";
-  const fs::path out = fs::path(testing::TempDir()) / "holeform_animation";
+  const fs::path out = clod::test::scratch_path("holeform_animation");
   fs::remove_all(out);
   const std::string experiment =
       std::string(CLOD_SOURCE_DIR) + "/tests/mbd/data/tiny_holeform.yaml";

@@ -10,6 +10,7 @@
 
 #include "io/scene_error.hpp"
 #include "io/scene_spec.hpp"
+#include "support/scratch_path.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,7 +45,7 @@ std::string error_of(const std::string& text, const std::string& file) {
 class MechanismScene : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / "mechanism_scene";
+    dir_ = test::scratch_path("mechanism_scene");
     fs::create_directories(dir_);
     std::ofstream(dir_ / "flap.xml") << kMjcf;
     file_ = (dir_ / "scene.yaml").string();

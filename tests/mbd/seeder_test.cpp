@@ -14,6 +14,7 @@
 #include "holeform/duckbill.hpp"
 #include "holeform/seeder.hpp"
 #include "mbd/coupling.hpp"
+#include "support/scratch_path.hpp"
 #include "support/two_body.hpp"
 
 namespace clod {
@@ -76,7 +77,7 @@ TEST(SeederLayout, MountedPunchTipIsWhereTheLayoutSays) {
 MujocoMechanism driven_seeder(const SeederParams& p, const SeederLayout& l,
                               const std::string& file_name,
                               const MassProperties* jaw_inertia = nullptr) {
-  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / file_name;
+  const std::filesystem::path file = test::scratch_path(file_name);
   std::ofstream(file) << seeder_mjcf(p, l, jaw_inertia);
   return MujocoMechanism(file.string(), {0, 0, -9.81},
                          {{"travel", p.forward_speed, 0.0}, {"spin", l.omega, 0.0}});
