@@ -13,6 +13,7 @@ add_library(clod_engine STATIC
   neighbor/neighbor_list.cpp
   neighbor/pair_history.cpp
   solver/simulation.cpp
+  solver/thread_split.cpp
   solver/initial_state.cpp
   solver/simulation_checks.cpp
   solver/mesh_contacts.cpp

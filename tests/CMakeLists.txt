@@ -50,6 +50,7 @@ clod_test(solver_tests
   solver/mesh_contact_test.cpp
   solver/run_checks_test.cpp
   solver/pair_shares_test.cpp
+  solver/thread_split_test.cpp
 )
 clod_test(io_tests
   io/scene_errors_test.cpp

@@ -43,8 +43,8 @@ inline void cap_speed(Vec3& v, Vec3& w, double speed, double r) {
 /// assign_listed_radii).
 constexpr double kListSteps = 8.0;
 
-/// The two largest of a set of values (an OpenMP reduction: the result does not depend on the
-/// order, so neither on the thread count).
+/// The two largest of a set of values, merged from the threads' parts: the result does not
+/// depend on the order, so neither on the thread count.
 struct TopTwo {
   double first = -INFINITY, second = -INFINITY;
   void add(double v) {
@@ -60,8 +60,6 @@ struct TopTwo {
     add(o.second);
   }
 };
-#pragma omp declare reduction(top_two:TopTwo \
-                              : omp_out.merge(omp_in)) initializer(omp_priv = TopTwo{})
 }  // namespace
 
 Simulation::Simulation(MaterialTable materials, Domain domain, std::vector<PlaneWall> walls,
@@ -333,30 +331,30 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
   const std::size_t n = particles_.size();
   const std::size_t pair_blocks = pair_shares_.blocks();
   const std::size_t blocks = reduce_blocks(n);
-  // Runs of consecutive blocks per task, up to eight per thread: a pair writes its share's
-  // handle under its partner's slot, and partners lie mostly in the neighbouring blocks, so two
-  // threads on adjacent blocks would write the same cache lines (false sharing). Eight runs per
-  // thread still even out the load of a flow whose blocks hold very different numbers of pairs.
-  // A run is at least three blocks long where there are few (a funnel's 18,000 particles are 18
-  // blocks): a run's first block waits for reduce_forces() (its partners' shares come from the
-  // run before), the others are reduced on the way, in the cache; runs of one block each left
-  // the whole reduce to reduce_forces(), 10 % of a funnel's flow on 2 threads. Blocks stay the
-  // unit of the results, so they do not depend on the thread count or the runs.
+  // Each thread takes one run of consecutive blocks, its range (ThreadSplit), the same from
+  // step to step unless the speeds move it: its particles stay in its core's cache from the pair
+  // loop to the reduce and the integrate pass, and a pair writes its share's handle under its
+  // partner's slot, mostly in the same or the neighbouring block, so that only the pairs across
+  // a range's first block write lines of the other thread's (false sharing). Handed out as
+  // threads came free, eight runs each, the blocks went from core to core at every step: 18 %
+  // of a resting funnel's step on 2 threads. A range's first block waits for reduce_forces()
+  // (its partners' shares come from the range before), the others are reduced on the way.
+  // Blocks are the unit of the results, so they depend neither on the thread count nor on the
+  // ranges.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
-  const std::size_t runs_per_thread = std::clamp<std::size_t>(blocks / (3 * threads), 1, 8);
-  const std::size_t run = std::max<std::size_t>(
-      1, (blocks + runs_per_thread * threads - 1) / (runs_per_thread * threads));
-  const std::size_t runs = (blocks + run - 1) / run;
   reduce_done_.assign(blocks, 0);
   if (pair_batches_.size() < threads) pair_batches_.resize(threads);
   const bool single = threads == 1 || n <= kParallelMinimum;
+  plan_thread_ranges(single ? 1 : threads);
+  const std::size_t ranges = split_.threads();
   // Which reduce blocks the pair loop reduces on the way (see below), and which pair blocks'
   // shares are all read there, by the thread that filed them: those take a buffer of that
   // thread's pool and give it back after the reduce of the last particle they go to
   // (PairShares). The others keep a buffer of their own until reduce_forces().
   reduce_on_the_way_.resize(blocks);
   for (std::size_t w = 0; w < blocks; ++w) {
-    reduce_on_the_way_[w] = single || reduce_first_row_[w] >= w / run * run * kWallBlock;
+    reduce_on_the_way_[w] =
+        single || reduce_first_row_[w] >= split_.first(block_range_[w]) * kWallBlock;
   }
   pair_pooled_.resize(pair_blocks);
   for (std::size_t b = 0; b < pair_blocks; ++b) {
@@ -364,50 +362,77 @@ void Simulation::compute_pair_forces(double history_dt, bool kick) {
     const std::size_t own = b / kPairBlocksPerReduce;
     bool pooled = true;
     for (std::size_t w = own; !single && w <= pair_last_reduce_[b] && pooled; ++w) {
-      pooled = reduce_on_the_way_[w] != 0 && w / run == own / run;
+      pooled = reduce_on_the_way_[w] != 0 && block_range_[w] == block_range_[own];
     }
     pair_pooled_[b] = pooled;
   }
   pair_shares_.reclaim(threads);
   if (pooled_live_.size() < threads) pooled_live_.resize(threads);
   for (std::vector<std::size_t>& live : pooled_live_) live.clear();
-    // Each reduce block is reduced (reduce_block) as soon as the last share of its particles is
-    // filed, while those shares are still in the core's cache: read back after the whole pair
-    // loop they came from memory, and waiting for them was most of the reduce. Its shares come
-    // from rows reduce_first_row_ and later, up to its own; once those rows are done, nothing
-    // else in the pair loop reads its particles (a row reads only later particles), so their
-    // velocities may be kicked. A thread knows that of the rows of its own run (done in order),
-    // or of all rows before when it runs alone; the other blocks wait for reduce_forces(). Each
-    // block's sums are the same either way.
-#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMinimum)
-  for (std::size_t r = 0; r < runs; ++r) {
+  // Each reduce block is reduced (reduce_block) as soon as the last share of its particles is
+  // filed, while those shares are still in the core's cache: read back after the whole pair
+  // loop they came from memory, and waiting for them was most of the reduce. Its shares come
+  // from rows reduce_first_row_ and later, up to its own; once those rows are done, nothing
+  // else in the pair loop reads its particles (a row reads only later particles), so their
+  // velocities may be kicked. A thread knows that of the rows of its own range (done in
+  // order), or of all rows before when it runs alone; the other blocks wait for
+  // reduce_forces(). Each block's sums are the same either way.
+  range_busy_.assign(ranges, 0.0);
+  const int team_size = static_cast<int>(ranges);
+#pragma omp parallel num_threads(team_size) if (ranges > 1)
+  {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
     PairBatch& batch = pair_batches_[thread];
     std::vector<std::size_t>& live = pooled_live_[thread];
-    const bool alone = omp_get_num_threads() == 1;
-    const std::size_t first = r * run, last = std::min(blocks, first + run);
-    for (std::size_t w = first; w < last; ++w) {
-      const std::size_t end = std::min(pair_blocks, (w + 1) * kPairBlocksPerReduce);
-      for (std::size_t b = w * kPairBlocksPerReduce; b < end; ++b) {
-        if (pair_pooled_[b] != 0) {
-          pair_shares_.begin_pooled_block(b, thread);
-          live.push_back(b);
-        } else {
-          pair_shares_.begin_block(b);
+    // A team smaller than asked for takes the ranges in turn; alone, in order.
+    const bool alone = team == 1;
+    for (std::size_t t = thread; t < ranges; t += team) {
+      const double start = omp_get_wtime();
+      for (std::size_t w = split_.first(t); w < split_.end(t); ++w) {
+        const std::size_t end = std::min(pair_blocks, (w + 1) * kPairBlocksPerReduce);
+        for (std::size_t b = w * kPairBlocksPerReduce; b < end; ++b) {
+          if (pair_pooled_[b] != 0) {
+            pair_shares_.begin_pooled_block(b, thread);
+            live.push_back(b);
+          } else {
+            pair_shares_.begin_block(b);
+          }
+          pair_block(b, batch, history_dt);
         }
-        pair_block(b, batch, history_dt);
+        if (alone || reduce_on_the_way_[w] != 0) {
+          reduce_block(w, history_dt, kick);
+          reduce_done_[w] = 1;
+          // The pooled blocks whose last reader this was give their buffers back.
+          std::erase_if(live, [&](std::size_t b) {
+            if (pair_last_reduce_[b] > w) return false;
+            pair_shares_.release(b, thread);
+            return true;
+          });
+        }
       }
-      if (alone || reduce_on_the_way_[w] != 0) {
-        reduce_block(w, history_dt, kick);
-        reduce_done_[w] = 1;
-        // The pooled blocks whose last reader this was give their buffers back.
-        std::erase_if(live, [&](std::size_t b) {
-          if (pair_last_reduce_[b] > w) return false;
-          pair_shares_.release(b, thread);
-          return true;
-        });
-      }
+      range_busy_[t] = omp_get_wtime() - start;
     }
+  }
+  for (std::size_t t = 0; t < ranges; ++t) split_.record(t, range_busy_[t]);
+}
+
+void Simulation::plan_thread_ranges(std::size_t threads) {
+  // A block's weight: its listed pairs (the pair loop) and its particles (the reduce), a
+  // particle counted as a pair. Only the ratios between blocks matter, and the measured speeds
+  // make up for what the weights miss.
+  const std::size_t n = particles_.size();
+  const std::size_t blocks = reduce_blocks(n);
+  block_weight_.resize(blocks);
+  for (std::size_t w = 0; w < blocks; ++w) {
+    const std::size_t first = w * kWallBlock, end = std::min(n, first + kWallBlock);
+    block_weight_[w] =
+        static_cast<double>(neighbors_.row_begin(end) - neighbors_.row_begin(first) + end - first);
+  }
+  split_.plan(block_weight_, threads);
+  block_range_.resize(blocks);
+  for (std::size_t t = 0; t < split_.threads(); ++t) {
+    for (std::size_t w = split_.first(t); w < split_.end(t); ++w) block_range_[w] = t;
   }
 }
 
@@ -591,9 +616,17 @@ void Simulation::reduce_forces(double history_dt, bool kick) {
   for (std::size_t b = 0; b < reduce_done_.size(); ++b) {
     if (reduce_done_[b] == 0) waiting.push_back(b);
   }
-#pragma omp parallel for schedule( \
-    dynamic, 1) if (waiting.size() > 1 && particles_.size() > kParallelMinimum)
-  for (std::size_t k = 0; k < waiting.size(); ++k) reduce_block(waiting[k], history_dt, kick);
+  // Each block by the thread whose range it is in, where its particles are in the cache.
+  const std::size_t ranges = split_.threads();
+  const int team_size = static_cast<int>(ranges);
+#pragma omp parallel num_threads(team_size) if (ranges > 1 && !waiting.empty())
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t w : waiting) {
+      if (block_range_[w] % team == thread) reduce_block(w, history_dt, kick);
+    }
+  }
 }
 
 // Per particle of reduce block b, in a fixed order: the pairs it heads, the pairs it is partner
@@ -695,38 +728,72 @@ void Simulation::step() {
                              : INFINITY;
     const bool relax = time_ < settings_.relax_time;
     const double relax_speed = settings_.relax_speed;
-    // clang-format off
-#pragma omp parallel for reduction(top_two : moved) reduction(| : too_fast) \
-    reduction(max : tool_moved2) schedule(static) if (n > kParallelMinimum)
-    // clang-format on
-    for (std::size_t i = 0; i < n; ++i) {
-      p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
-      p.angular_velocity[i] = spin_kick_with_dry_rolling(
-          p.angular_velocity[i], p.torque[i], p.rolling_resistance[i], 0.5 * dt * p.inv_inertia[i]);
-      const double r = p.radius[i];
-      if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, r);
-      // The new position by components: as a Vec3 it was kept on the stack, written as three
-      // 8-byte stores and read back as one 16-byte load, which cannot be forwarded from them,
-      // a stall for every particle (perf annotate).
-      Vec3& position = p.position[i];
-      const Vec3& v = p.velocity[i];
-      const double x = position.x + dt * v.x, y = position.y + dt * v.y, z = position.z + dt * v.z;
-      const double d2 = norm2(Vec3{x - x0[i].x, y - x0[i].y, z - x0[i].z});
-      const bool fast = norm2(v) > fast2 * r * r;
-      // NaN compares false: map it above any real value so a broken state cannot hide. A broken
-      // or too fast particle keeps its last position, which the reports inspect and name.
-      const bool finite = d2 <= 1e300;
-      if (finite && !fast) {
-        position.x = x;
-        position.y = y;
-        position.z = z;
+    // By the threads' ranges of the pair loop (ThreadSplit), where the forces were just summed;
+    // particles inserted since belong to the last range. The reductions take the largest
+    // values, so their result does not depend on the split.
+    struct Partial {
+      TopTwo moved;
+      int too_fast = 0;
+      double tool_moved2 = 0.0;
+    };
+    const std::size_t ranges = std::max<std::size_t>(1, split_.threads());
+    std::vector<Partial> partial(ranges);
+    const auto range_of = [&](std::size_t t) {
+      const std::size_t first = split_.threads() == 0 ? 0 : split_.first(t) * kWallBlock;
+      const std::size_t last = t + 1 == ranges ? n : split_.end(t) * kWallBlock;
+      return std::pair{std::min(n, first), std::min(n, last)};
+    };
+    // One range's kick and drift; its partial results on the thread's stack (the entries of a
+    // shared vector would share cache lines).
+    const auto kick_and_drift = [&](std::size_t begin, std::size_t end) {
+      Partial local;
+      for (std::size_t i = begin; i < end; ++i) {
+        p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
+        p.angular_velocity[i] =
+            spin_kick_with_dry_rolling(p.angular_velocity[i], p.torque[i], p.rolling_resistance[i],
+                                       0.5 * dt * p.inv_inertia[i]);
+        const double r = p.radius[i];
+        if (relax) cap_speed(p.velocity[i], p.angular_velocity[i], relax_speed, r);
+        // The new position by components: as a Vec3 it was kept on the stack, written as three
+        // 8-byte stores and read back as one 16-byte load, which cannot be forwarded from them,
+        // a stall for every particle (perf annotate).
+        Vec3& position = p.position[i];
+        const Vec3& v = p.velocity[i];
+        const double x = position.x + dt * v.x, y = position.y + dt * v.y,
+                     z = position.z + dt * v.z;
+        const double d2 = norm2(Vec3{x - x0[i].x, y - x0[i].y, z - x0[i].z});
+        const bool fast = norm2(v) > fast2 * r * r;
+        // NaN compares false: map it above any real value so a broken state cannot hide. A broken
+        // or too fast particle keeps its last position, which the reports inspect and name.
+        const bool finite = d2 <= 1e300;
+        if (finite && !fast) {
+          position.x = x;
+          position.y = y;
+          position.z = z;
+        }
+        local.moved.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
+        local.too_fast |= fast ? 1 : 0;
+        if (i < tracked) {
+          const Vec3 from_tool = {x - xm[i].x, y - xm[i].y, z - xm[i].z};
+          local.tool_moved2 = std::max(local.tool_moved2, finite ? norm2(from_tool) : 1e301);
+        }
       }
-      moved.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
-      too_fast |= fast ? 1 : 0;
-      if (i < tracked) {
-        const Vec3 from_tool = {x - xm[i].x, y - xm[i].y, z - xm[i].z};
-        tool_moved2 = std::max(tool_moved2, finite ? norm2(from_tool) : 1e301);
+      return local;
+    };
+    const int team_size = static_cast<int>(ranges);
+#pragma omp parallel num_threads(team_size) if (ranges > 1 && n > kParallelMinimum)
+    {
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      for (std::size_t t = thread; t < ranges; t += team) {
+        const auto [begin, end] = range_of(t);
+        partial[t] = kick_and_drift(begin, end);
       }
+    }
+    for (std::size_t t = 0; t < ranges; ++t) {
+      moved.merge(partial[t].moved);
+      too_fast |= partial[t].too_fast;
+      tool_moved2 = std::max(tool_moved2, partial[t].tool_moved2);
     }
   }
   time_ += dt;

@@ -23,6 +23,7 @@
 #include "solver/pair_shares.hpp"
 #include "solver/phase_timers.hpp"
 #include "solver/simulation_settings.hpp"
+#include "solver/thread_split.hpp"
 
 namespace clod {
 
@@ -167,6 +168,9 @@ class Simulation {
   /// The pair loop, which also reduces each block of particles whose shares are all filed.
   void compute_pair_forces(double history_dt, bool kick);
   void pair_block(std::size_t block, PairBatch& batch, double history_dt);
+  /// The threads' ranges of reduce blocks for this step (split_, block_range_), by the blocks'
+  /// weights and the threads' speeds so far.
+  void plan_thread_ranges(std::size_t threads);
   /// The blocks the pair loop left, then reduced one by one (reduce_block).
   void reduce_forces(double history_dt, bool kick);
   void reduce_block(std::size_t block, double history_dt, bool kick);
@@ -224,6 +228,13 @@ class Simulation {
   std::vector<std::uint8_t> pair_pooled_;
   std::vector<std::vector<std::size_t>> pooled_live_;
   std::vector<std::size_t> reduce_waiting_;
+  // Each thread's range of reduce blocks, for the pair loop, the reduce and the integrate pass
+  // (ThreadSplit); per reduce block, its weight for the split and the range it is in; per range,
+  // its pair loop's seconds this step.
+  ThreadSplit split_;
+  std::vector<double> block_weight_;
+  std::vector<std::size_t> block_range_;
+  std::vector<double> range_busy_;
   double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last

@@ -1,5 +1,5 @@
 // Results do not depend on the thread count: a cohesive, frictional, rolling granular flow run
-// with 1 and with 2 threads ends in bit-identical states (forces are computed per pair and
+// with 1, 2 and 3 threads ends in bit-identical states (forces are computed per pair and
 // gathered per particle in a fixed order; wall sums go over fixed blocks).
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -27,12 +27,12 @@ std::vector<double> state(const Simulation& sim) {
   return out;
 }
 
-/// Runs the falling bed of `count` particles in a `width`² x `depth` box for 400 steps on 1 and
-/// on 2 threads, and expects bit-identical states, with contacts and rebuilds along the way.
-void expect_same_state_on_one_and_two_threads(std::size_t count, double width, double depth) {
+/// Runs the falling bed of `count` particles in a `width`² x `depth` box for 400 steps on 1, 2
+/// and 3 threads, and expects bit-identical states, with contacts and rebuilds along the way.
+void expect_same_state_on_one_two_and_three_threads(std::size_t count, double width, double depth) {
   const int saved = omp_get_max_threads();
   std::vector<std::vector<double>> states;
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     auto sim = test::falling_bed(count, width, depth, 5, {0.1, -0.05, -0.5});
     for (int s = 0; s < 400; ++s) sim->step();
@@ -41,21 +41,25 @@ void expect_same_state_on_one_and_two_threads(std::size_t count, double width, d
     states.push_back(state(*sim));
   }
   omp_set_num_threads(saved);
-  ASSERT_EQ(states[0].size(), states[1].size());
-  EXPECT_EQ(std::memcmp(states[0].data(), states[1].data(), states[0].size() * sizeof(double)), 0);
+  for (std::size_t k : {1u, 2u}) {
+    ASSERT_EQ(states[0].size(), states[k].size());
+    EXPECT_EQ(std::memcmp(states[0].data(), states[k].data(), states[0].size() * sizeof(double)), 0)
+        << "on " << k + 1 << " threads";
+  }
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
-  expect_same_state_on_one_and_two_threads(4000, 0.03, 0.06);
+TEST(Determinism, OneTwoAndThreeThreadsGiveBitIdenticalStates) {
+  expect_same_state_on_one_two_and_three_threads(4000, 0.03, 0.06);
 }
 
-TEST(Determinism, RunsOfBlocksPerThreadGiveTheSameStateAsOneThread) {
-  // The pair loop hands out runs of consecutive 1,024-particle blocks (four 256-row pair blocks
-  // each) and reduces a block inside the loop once every row with a partner in it is done: on 1
-  // thread always, on 2 only when those rows lie in the same run. This bed (10 blocks) takes both
-  // paths on 2 threads. A loop that reduced blocks too early, before another thread's rows had
-  // read their velocities, failed these tests in each of three tries.
-  expect_same_state_on_one_and_two_threads(10000, 0.04, 0.08);
+TEST(Determinism, RangesOfBlocksPerThreadGiveTheSameStateAsOneThread) {
+  // The pair loop gives each thread a range of consecutive 1,024-particle blocks (four 256-row
+  // pair blocks each; ThreadSplit) and reduces a block inside the loop once every row with a
+  // partner in it is done: on 1 thread always, on more only when those rows lie in the same
+  // range. This bed (10 blocks) takes both paths on 2 and 3 threads, whose ranges move with the
+  // threads' measured speeds. A loop that reduced blocks too early, before another thread's rows
+  // had read their velocities, failed these tests in each of three tries.
+  expect_same_state_on_one_two_and_three_threads(10000, 0.04, 0.08);
 }
 
 TEST(Determinism, SameSeedSameRun) {
