@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "neighbor/regrow.hpp"
 
 namespace clod {
@@ -40,11 +42,37 @@ void append_partners(std::size_t i, std::span<const Vec3> positions, std::span<c
       });
 }
 
+/// Calls task(b) for each block b of `blocks` blocks of kRowBlock rows, in parallel: each thread
+/// on the blocks that start in its rows when `thread_rows` has one range per thread of the team,
+/// otherwise blocks go to threads as they come free. The rows are `rows`; a team only for more
+/// than two blocks' worth.
+template <class Task>
+void for_each_row_block(std::size_t blocks, std::size_t block_rows, std::size_t rows,
+                        std::span<const std::size_t> thread_rows, const Task& task) {
+  const auto blocks_from = [&](std::size_t row) {
+    return std::min(blocks, (std::min(row, rows) + block_rows - 1) / block_rows);
+  };
+#pragma omp parallel if (rows > 2 * block_rows)
+  {
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    if (team > 1 && thread_rows.size() == team + 1) {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      for (std::size_t b = blocks_from(thread_rows[t]); b < blocks_from(thread_rows[t + 1]); ++b) {
+        task(b);
+      }
+    } else {
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t b = 0; b < blocks; ++b) task(b);
+    }
+  }
+}
+
 }  // namespace
 
 void NeighborList::build(std::span<const Vec3> positions, std::span<const double> radius,
                          const Domain& domain, double extra_range, double cell_size,
-                         std::span<const std::size_t> old_slot) {
+                         std::span<const std::size_t> old_slot,
+                         std::span<const std::size_t> thread_rows) {
   const std::size_t n = positions.size();
   grid_.build(positions, domain, cell_size);
 
@@ -61,21 +89,18 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
   std::vector<std::size_t>& offsets = spare_offsets_;
   offsets.resize(n + 1);
   offsets[0] = 0;
-#pragma omp parallel if (n > 2048)
-  {
-    std::vector<std::uint32_t> scratch;
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      std::vector<std::uint32_t>& out = block_partners_[b];
-      std::size_t count = 0;
-      const std::size_t end = std::min(n, (b + 1) * kRowBlock);
-      for (std::size_t i = b * kRowBlock; i < end; ++i) {
-        const std::size_t before = count;
-        append_partners(i, positions, radius, domain, extra_range, grid_, scratch, out, count);
-        offsets[i + 1] = count - before;
-      }
+  const auto search = [&](std::size_t b) {
+    thread_local std::vector<std::uint32_t> scratch;  // the stencil's cells, periodic images
+    std::vector<std::uint32_t>& out = block_partners_[b];
+    std::size_t count = 0;
+    const std::size_t end = std::min(n, (b + 1) * kRowBlock);
+    for (std::size_t i = b * kRowBlock; i < end; ++i) {
+      const std::size_t before = count;
+      append_partners(i, positions, radius, domain, extra_range, grid_, scratch, out, count);
+      offsets[i + 1] = count - before;
     }
-  }
+  };
+  for_each_row_block(blocks, kRowBlock, n, thread_rows, search);
   for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
 
   // The previous list's history, reduced to its non-empty entries (the pairs that touch or
@@ -88,8 +113,7 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
 
   regrow(partner_, offsets[n]);
   history_.resize_for_overwrite(offsets[n]);
-#pragma omp parallel for schedule(dynamic, 1) if (n > 2048)
-  for (std::size_t b = 0; b < blocks; ++b) {
+  const auto fill = [&](std::size_t b) {
     const std::vector<std::uint32_t>& found = block_partners_[b];
     const std::size_t first = offsets[b * kRowBlock];
     const std::size_t end = std::min(n, (b + 1) * kRowBlock);
@@ -113,7 +137,8 @@ void NeighborList::build(std::span<const Vec3> positions, std::span<const double
         }
       }
     }
-  }
+  };
+  for_each_row_block(blocks, kRowBlock, n, thread_rows, fill);
   offsets_.swap(offsets);
 
   build_incoming(n);

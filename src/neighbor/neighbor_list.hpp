@@ -22,8 +22,14 @@ class NeighborList {
   /// `cell_size` must be at least the largest R_i + R_j + extra_range.
   /// `old_slot[k]` is the slot particle k had when the previous list was built (or kNewSlot),
   /// so that contact history follows the particles through reordering and removal.
+  /// `thread_rows`, if given, holds threads + 1 ascending rows, the first 0 and the last the
+  /// particle count: thread t searches rows thread_rows[t] .. thread_rows[t + 1] - 1, those of
+  /// its particles in the pair loop (Simulation's ThreadSplit), so that the rows it writes and
+  /// the positions it reads stay in its core's cache. Without, blocks of rows go to threads as
+  /// they come free. The list is the same either way.
   void build(std::span<const Vec3> positions, std::span<const double> radius, const Domain& domain,
-             double extra_range, double cell_size, std::span<const std::size_t> old_slot);
+             double extra_range, double cell_size, std::span<const std::size_t> old_slot,
+             std::span<const std::size_t> thread_rows = {});
 
   static constexpr std::size_t kNewSlot = static_cast<std::size_t>(-1);
 
@@ -73,7 +79,7 @@ class NeighborList {
   std::vector<std::size_t> incoming_offsets_{0};
   std::vector<std::uint32_t> incoming_slot_;  // per pair: its slot in the transposed index
   std::size_t builds_ = 0;
-  static constexpr std::size_t kRowBlock = 2048;            // rows per search task
+  static constexpr std::size_t kRowBlock = 1024;            // rows per search task
   std::vector<std::vector<std::uint32_t>> block_partners_;  // search buffers, kept for reuse
   /// Copies the non-empty history entries of the current list into kept_* (by row).
   void keep_touched_history();

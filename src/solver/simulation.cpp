@@ -210,8 +210,18 @@ void Simulation::rebuild(bool tools_stale) {
     }
   }
   assign_listed_radii();
+  // Each thread searches the rows of its range in the pair loop (the last plan's; the last range
+  // takes the particles inserted since, and a range beyond a loss is cut short).
+  const std::size_t n_now = particles_.size();
+  thread_rows_.clear();
+  if (split_.threads() > 1) {
+    for (std::size_t t = 0; t < split_.threads(); ++t) {
+      thread_rows_.push_back(std::min(n_now, split_.first(t) * kWallBlock));
+    }
+    thread_rows_.push_back(n_now);
+  }
   neighbors_.build(particles_.position, listed_radius_, domain_, cohesive_gap_bound_, cell_size,
-                   old_slot);
+                   old_slot, thread_rows_);
   gravity_work_counted_ = 0.0;  // displacements count from the new reference positions
   // The tools' candidates are kept while they are complete (their own criterion, in step())
   // and every particle keeps its slot and its place: only a sort, a loss, an insertion or a

@@ -235,7 +235,8 @@ class Simulation {
   std::vector<double> block_weight_;
   std::vector<std::size_t> block_range_;
   std::vector<double> range_busy_;
-  double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
+  std::vector<std::size_t> thread_rows_;  // rebuild(): the first row of each range, then n
+  double cohesive_gap_bound_ = 0.0;       // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).

@@ -3,11 +3,13 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <set>
@@ -244,6 +246,57 @@ TEST(NeighborList, TouchedPairsKeepTheirHistoryAndTheRestStartEmpty) {
     }
   EXPECT_GT(carried, 100u);
   EXPECT_GT(empty, 200u);
+}
+
+TEST(NeighborList, RowsGivenToThreadsGiveTheSameListAndHistory) {
+  // Simulation gives each thread the rows of its particles in the pair loop; blocks handed out
+  // as threads come free are the reference. The rows, their order and the carried history must
+  // be the same whatever the split, the thread count, and a split that does not fall on a block.
+  const int saved = omp_get_max_threads();
+  const Domain d{true, {0, 0, 0}, {0.03, 0.02, 0.02}, {true, false, false}};
+  const Cloud c = random_cloud(6000, d, 23);
+  const std::size_t n = c.x.size();
+  std::vector<std::size_t> reversed(n);
+  std::iota(reversed.rbegin(), reversed.rend(), std::size_t{0});
+  Cloud flipped{{c.x.rbegin(), c.x.rend()}, {c.r.rbegin(), c.r.rend()}};
+  // Built, marked, rebuilt from the reversed order (so that the history must be looked up).
+  const auto build_twice = [&](int threads, const std::vector<std::size_t>& rows) {
+    omp_set_num_threads(threads);
+    auto list = std::make_unique<NeighborList>();
+    list->build(c.x, c.r, d, 0.3e-3, 2.7e-3, {}, rows);
+    for (std::size_t k = 0; k < list->pair_count(); k += 3) {
+      list->history().set(k, {{static_cast<double>(k), 1, 2}, {}, 1.0});
+    }
+    list->build(flipped.x, flipped.r, d, 0.3e-3, 2.7e-3, reversed, rows);
+    return list;
+  };
+  const auto reference = build_twice(2, {});
+  EXPECT_EQ(listed(*reference, n), brute_force(flipped, d, 0.3e-3));
+  std::size_t carried = 0;
+  for (std::size_t k = 0; k < reference->pair_count(); ++k) {
+    carried += is_empty(reference->history().get(k)) ? 0 : 1;
+  }
+  EXPECT_GT(carried, 1000u);
+  const std::vector<std::vector<std::size_t>> splits = {
+      {0, 2048, n}, {0, 1500, n}, {0, n - 200, n}, {0, 0, n}, {0, 1024, 4096, n}};
+  for (const std::vector<std::size_t>& rows : splits) {
+    for (int threads : {2, 3}) {
+      const auto list = build_twice(threads, rows);
+      ASSERT_EQ(list->pair_count(), reference->pair_count());
+      bool same = true;
+      for (std::size_t i = 0; i <= n && same; ++i) {
+        same = i == n || list->row_begin(i) == reference->row_begin(i);
+      }
+      for (std::size_t k = 0; k < list->pair_count() && same; ++k) {
+        const ContactHistory a = list->history().get(k), b = reference->history().get(k);
+        same = list->partner(k) == reference->partner(k) &&
+               std::memcmp(&a, &b, sizeof(ContactHistory)) == 0;
+      }
+      EXPECT_TRUE(same) << rows.size() - 1 << " ranges on " << threads << " threads, the first "
+                        << rows[1] << " rows";
+    }
+  }
+  omp_set_num_threads(saved);
 }
 
 // The rebuild carries the touched histories over in PairHistory's form, which keeps rolling
