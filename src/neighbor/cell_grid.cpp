@@ -93,6 +93,8 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     sorted_[cell_start_[cell_of_[i] + 1]++] = static_cast<std::uint32_t>(i);
   }
   cell_start_.pop_back();  // cells + 1 entries: cell c spans [start[c], start[c + 1])
+  in_slot_order_ = true;
+  for (std::size_t k = 0; k < n && in_slot_order_; ++k) in_slot_order_ = sorted_[k] == k;
 }
 
 void CellGrid::trim_far_tails(std::span<const Vec3> positions, const Domain& domain,

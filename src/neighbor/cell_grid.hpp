@@ -39,6 +39,9 @@ class CellGrid {
   }
   /// All particles ordered by cell (the spatial-sorting order).
   std::span<const std::uint32_t> sorted() const { return sorted_; }
+  /// Whether the slots are already in that order (sorted()[k] == k): then the particles of
+  /// consecutive cells are consecutive slots.
+  bool in_slot_order() const { return in_slot_order_; }
   /// The distinct cells adjacent to (and including) `cell`, periodic images folded.
   void neighbor_cells(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
   /// Calls visit(first, last) for the same cells, in the same (ascending) order, merged into
@@ -92,6 +95,7 @@ class CellGrid {
   Vec3 origin_;
   Vec3 inv_size_;
   std::vector<std::uint32_t> cell_of_, cell_start_, sorted_;
+  bool in_slot_order_ = false;
 };
 
 }  // namespace clod

@@ -20,6 +20,11 @@ namespace {
 /// only if it is a partner. `j > i` is true for about half of the candidates in no pattern a
 /// predictor can learn, and the distance test for a few; as branches, and with the overhead of
 /// 27 separate cells, they were most of a funnel's rebuild time.
+///
+/// When the slots are in cell order (the grid's in_slot_order(): a rebuild that has just sorted
+/// the particles by the same cells), a run's members are consecutive slots, and every j > i of
+/// the run lies after i: the search starts there, and tests about half of the candidates, with
+/// the same partners in the same order.
 void append_partners(std::size_t i, std::span<const Vec3> positions, std::span<const double> radius,
                      const Domain& domain, double extra_range, const CellGrid& grid,
                      std::vector<std::uint32_t>& scratch, std::vector<std::uint32_t>& out,
@@ -28,9 +33,14 @@ void append_partners(std::size_t i, std::span<const Vec3> positions, std::span<c
   const double ri = radius[i] + extra_range;
   const auto self = static_cast<std::uint32_t>(i);
   const bool periodic = domain.any_periodic();
+  const bool in_slot_order = grid.in_slot_order();
   grid.for_each_neighbor_run(
       grid.cell_of(i), scratch, [&](std::uint32_t first, std::uint32_t last) {
-        const std::span<const std::uint32_t> members = grid.particles_in(first, last);
+        std::span<const std::uint32_t> members = grid.particles_in(first, last);
+        if (in_slot_order && !members.empty() && members.front() <= self) {
+          members =
+              members.subspan(std::min<std::size_t>(members.size(), self + 1 - members.front()));
+        }
         if (count + members.size() > out.size()) out.resize(2 * (count + members.size()));
         std::uint32_t* row = out.data();
         for (const std::uint32_t j : members) {

@@ -96,6 +96,43 @@ TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
   }
 }
 
+TEST_P(NeighborListVsBruteForce, SlotsInCellOrderGiveTheSameRows) {
+  // A rebuild that has just sorted the particles by the search's own cells finds each row's
+  // partners from the particle on (half of the stencil's candidates): the same pairs, in the
+  // same stencil order, as the whole stencil.
+  Domain d;
+  d.bounded = true;
+  d.min = {0, 0, 0};
+  d.max = {0.02, 0.012, 0.015};
+  d.periodic = GetParam();
+  const Cloud c = random_cloud(3000, d, 11);
+  const double extra = 0.3e-3, cell = 2 * 1.2e-3 + extra;
+  CellGrid order;
+  order.build(c.x, d, cell);
+  Cloud sorted;
+  for (const std::uint32_t k : order.sorted()) {
+    sorted.x.push_back(c.x[k]);
+    sorted.r.push_back(c.r[k]);
+  }
+  NeighborList list;
+  list.build(sorted.x, sorted.r, d, extra, cell, {});
+  ASSERT_TRUE(list.grid().in_slot_order());
+  const auto expected = brute_force(sorted, d, extra);
+  EXPECT_EQ(listed(list, sorted.x.size()), expected);
+  EXPECT_GT(expected.size(), 1000u);
+  for (std::size_t i = 0; i < sorted.x.size(); ++i) {
+    for (std::size_t k = list.row_begin(i); k + 1 < list.row_end(i); ++k) {
+      const std::uint32_t a = list.partner(k), b = list.partner(k + 1);
+      const auto key = [&](std::uint32_t j) { return std::pair{list.grid().cell_of(j), j}; };
+      EXPECT_LT(key(a), key(b)) << "row " << i;
+    }
+  }
+  // The unsorted cloud is not in slot order, and searches the whole stencil.
+  NeighborList unsorted;
+  unsorted.build(c.x, c.r, d, extra, cell, {});
+  EXPECT_FALSE(unsorted.grid().in_slot_order());
+}
+
 INSTANTIATE_TEST_SUITE_P(Periodicity, NeighborListVsBruteForce,
                          ::testing::Values(std::array<bool, 3>{false, false, false},
                                            std::array<bool, 3>{true, true, false},
