@@ -747,7 +747,7 @@ void Simulation::step() {
       double tool_moved2 = 0.0;
     };
     const std::size_t ranges = std::max<std::size_t>(1, split_.threads());
-    std::vector<Partial> partial(ranges);
+    drift_partial_.resize(ranges);
     const auto range_of = [&](std::size_t t) {
       const std::size_t first = split_.threads() == 0 ? 0 : split_.first(t) * kWallBlock;
       const std::size_t last = t + 1 == ranges ? n : split_.end(t) * kWallBlock;
@@ -797,13 +797,15 @@ void Simulation::step() {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       for (std::size_t t = thread; t < ranges; t += team) {
         const auto [begin, end] = range_of(t);
-        partial[t] = kick_and_drift(begin, end);
+        const Partial part = kick_and_drift(begin, end);
+        drift_partial_[t] = {part.moved.first, part.moved.second, part.tool_moved2, part.too_fast};
       }
     }
     for (std::size_t t = 0; t < ranges; ++t) {
-      moved.merge(partial[t].moved);
-      too_fast |= partial[t].too_fast;
-      tool_moved2 = std::max(tool_moved2, partial[t].tool_moved2);
+      const DriftPartial& part = drift_partial_[t];
+      moved.merge(TopTwo{part.moved_first, part.moved_second});
+      too_fast |= part.too_fast;
+      tool_moved2 = std::max(tool_moved2, part.tool_moved2);
     }
   }
   time_ += dt;

@@ -236,7 +236,14 @@ class Simulation {
   std::vector<std::size_t> block_range_;
   std::vector<double> range_busy_;
   std::vector<std::size_t> thread_rows_;  // rebuild(): the first row of each range, then n
-  double cohesive_gap_bound_ = 0.0;       // largest JKR range of any pair (m)
+  // step(): each range's part of the integrate pass's reductions, kept from step to step.
+  struct DriftPartial {
+    double moved_first = 0.0, moved_second = 0.0;  // its two largest excesses over the shares
+    double tool_moved2 = 0.0;                      // its largest squared move from the tools'
+    int too_fast = 0;
+  };
+  std::vector<DriftPartial> drift_partial_;
+  double cohesive_gap_bound_ = 0.0;  // largest JKR range of any pair (m)
   // The energy check: all the energy that entered since the start (J), the tools' and walls'
   // work since the last check (J, counted as |power| dt), and gravity's work since the last
   // rebuild already counted (J).

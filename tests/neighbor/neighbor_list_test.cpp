@@ -53,6 +53,17 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> listed(const NeighborList& lis
   return pairs;
 }
 
+/// Each row is in stencil order: ascending cell, then ascending slot within a cell.
+void expect_rows_in_stencil_order(const NeighborList& list, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = list.row_begin(i); k + 1 < list.row_end(i); ++k) {
+      const std::uint32_t a = list.partner(k), b = list.partner(k + 1);
+      const auto key = [&](std::uint32_t j) { return std::pair{list.grid().cell_of(j), j}; };
+      EXPECT_LT(key(a), key(b)) << "row " << i;
+    }
+  }
+}
+
 class NeighborListVsBruteForce : public ::testing::TestWithParam<std::array<bool, 3>> {};
 
 TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
@@ -87,13 +98,7 @@ TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
   // Each row is in stencil order: ascending cell, then ascending slot within a cell. The sums
   // over a row, and so every result, depend on that order; a search that visits the cells in
   // runs or skips some of them must give the same rows as one that visits each cell.
-  for (std::size_t i = 0; i < c.x.size(); ++i) {
-    for (std::size_t k = list.row_begin(i); k + 1 < list.row_end(i); ++k) {
-      const std::uint32_t a = list.partner(k), b = list.partner(k + 1);
-      const auto key = [&](std::uint32_t j) { return std::pair{list.grid().cell_of(j), j}; };
-      EXPECT_LT(key(a), key(b)) << "row " << i;
-    }
-  }
+  expect_rows_in_stencil_order(list, c.x.size());
 }
 
 TEST_P(NeighborListVsBruteForce, SlotsInCellOrderGiveTheSameRows) {
@@ -120,13 +125,7 @@ TEST_P(NeighborListVsBruteForce, SlotsInCellOrderGiveTheSameRows) {
   const auto expected = brute_force(sorted, d, extra);
   EXPECT_EQ(listed(list, sorted.x.size()), expected);
   EXPECT_GT(expected.size(), 1000u);
-  for (std::size_t i = 0; i < sorted.x.size(); ++i) {
-    for (std::size_t k = list.row_begin(i); k + 1 < list.row_end(i); ++k) {
-      const std::uint32_t a = list.partner(k), b = list.partner(k + 1);
-      const auto key = [&](std::uint32_t j) { return std::pair{list.grid().cell_of(j), j}; };
-      EXPECT_LT(key(a), key(b)) << "row " << i;
-    }
-  }
+  expect_rows_in_stencil_order(list, sorted.x.size());
   // The unsorted cloud is not in slot order, and searches the whole stencil.
   NeighborList unsorted;
   unsorted.build(c.x, c.r, d, extra, cell, {});
