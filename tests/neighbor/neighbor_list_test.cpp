@@ -64,14 +64,20 @@ void expect_rows_in_stencil_order(const NeighborList& list, std::size_t n) {
   }
 }
 
-class NeighborListVsBruteForce : public ::testing::TestWithParam<std::array<bool, 3>> {};
-
-TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
+/// The box of the brute-force suite, 20 x 12 x 15 mm, periodic along the given axes.
+Domain box_of_the_suite(std::array<bool, 3> periodic) {
   Domain d;
   d.bounded = true;
   d.min = {0, 0, 0};
   d.max = {0.02, 0.012, 0.015};
-  d.periodic = GetParam();
+  d.periodic = periodic;
+  return d;
+}
+
+class NeighborListVsBruteForce : public ::testing::TestWithParam<std::array<bool, 3>> {};
+
+TEST_P(NeighborListVsBruteForce, FindsExactlyThePairsInRange) {
+  const Domain d = box_of_the_suite(GetParam());
   const Cloud c = random_cloud(3000, d, 7);
   const double extra = 0.3e-3;
   NeighborList list;
@@ -105,11 +111,7 @@ TEST_P(NeighborListVsBruteForce, SlotsInCellOrderGiveTheSameRows) {
   // A rebuild that has just sorted the particles by the search's own cells finds each row's
   // partners from the particle on (half of the stencil's candidates): the same pairs, in the
   // same stencil order, as the whole stencil.
-  Domain d;
-  d.bounded = true;
-  d.min = {0, 0, 0};
-  d.max = {0.02, 0.012, 0.015};
-  d.periodic = GetParam();
+  const Domain d = box_of_the_suite(GetParam());
   const Cloud c = random_cloud(3000, d, 11);
   const double extra = 0.3e-3, cell = 2 * 1.2e-3 + extra;
   CellGrid order;

@@ -24,6 +24,15 @@ void expect_ranges_cover(const ThreadSplit& split, std::size_t blocks, std::size
   for (std::size_t t = 0; t < threads; ++t) EXPECT_LE(split.first(t), split.end(t));
 }
 
+/// A split of `weight` planned once, its threads timed at `seconds` each, and planned again.
+ThreadSplit planned_after(const std::vector<double>& weight, const std::vector<double>& seconds) {
+  ThreadSplit split;
+  split.plan(weight, seconds.size());
+  for (std::size_t t = 0; t < seconds.size(); ++t) split.record(t, seconds[t]);
+  split.plan(weight, seconds.size());
+  return split;
+}
+
 TEST(ThreadSplit, EqualSpeedsSplitTheWeightNotTheBlocks) {
   // A funnel-like list: the top blocks hold falling grains with few pairs, the bottom a pile.
   std::vector<double> weight(20, 100.0);
@@ -52,15 +61,8 @@ TEST(ThreadSplit, AFasterThreadGetsMoreInProportionToItsSpeed) {
   split.plan(weight, 2);
   expect_ranges_cover(split, 60, 2);
   EXPECT_EQ(split.end(0), 40u);
-  // Three threads at 3:2:1 of the same work.
-  ThreadSplit three;
-  three.plan(weight, 3);
-  EXPECT_EQ(three.end(0), 20u);
-  EXPECT_EQ(three.end(1), 40u);
-  three.record(0, 20.0 / 3.0);
-  three.record(1, 20.0 / 2.0);
-  three.record(2, 20.0 / 1.0);
-  three.plan(weight, 3);
+  // Three threads at 3:2:1 of the same work (20 blocks each at first).
+  const ThreadSplit three = planned_after(weight, {20.0 / 3.0, 20.0 / 2.0, 20.0 / 1.0});
   expect_ranges_cover(three, 60, 3);
   EXPECT_EQ(three.end(0), 30u);
   EXPECT_EQ(three.end(1), 50u);
@@ -87,17 +89,9 @@ TEST(ThreadSplit, ABoundaryStaysWhileTheBalanceIsWithinTheHysteresis) {
   ASSERT_EQ(split.end(0), 50u);
   // Thread 1 a little slower: 50 blocks in 1.0 s against 1.025 s wants the boundary at 50.6,
   // nearer to block edge 51 but within 0.75 of a block of where it is: it stays.
-  split.record(0, 1.0);
-  split.record(1, 1.025);
-  split.plan(weight, 2);
-  EXPECT_EQ(split.end(0), 50u);
+  EXPECT_EQ(planned_after(weight, {1.0, 1.025}).end(0), 50u);
   // 10 % slower wants it at 52.4: it moves, to the nearest block edge.
-  ThreadSplit slower;
-  slower.plan(weight, 2);
-  slower.record(0, 1.0);
-  slower.record(1, 1.1);
-  slower.plan(weight, 2);
-  EXPECT_EQ(slower.end(0), 52u);
+  EXPECT_EQ(planned_after(weight, {1.0, 1.1}).end(0), 52u);
 }
 
 TEST(ThreadSplit, FewerBlocksThanThreadsAndEmptyWeights) {
