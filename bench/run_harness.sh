@@ -8,8 +8,8 @@
 #      in BIN_OUT unless one is there already (then only the pass is timed; the bed's own figure
 #      is that of the run that built it).
 #   0. on a fresh clone, first: the 10k bed settled by LIGGGHTS (untimed) and tiled for 1 and 3;
-#   bash bench/run_harness.sh            (nothing else should run meanwhile: about 1.5 hours with
-#                                         a bed in BIN_OUT, about 2.5 hours without, on 2 cores)
+#   bash bench/run_harness.sh            (nothing else should run meanwhile: about an hour with
+#                                         a bed in BIN_OUT, about two without, on 2 cores)
 #   env: CLOD=(built here, native)  REPEAT=3  BIN_OUT=bench/work/study/bin  STAGES="bed funnel
 #        peers scaling bin"  LOG=bench/work/harness.log (each stage's start and end, UTC)
 # Each stage's own table is where its script writes it; the log says when each one ran, so that a
