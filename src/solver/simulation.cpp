@@ -741,11 +741,6 @@ void Simulation::step() {
     // By the threads' ranges of the pair loop (ThreadSplit), where the forces were just summed;
     // particles inserted since belong to the last range. The reductions take the largest
     // values, so their result does not depend on the split.
-    struct Partial {
-      TopTwo moved;
-      int too_fast = 0;
-      double tool_moved2 = 0.0;
-    };
     const std::size_t ranges = std::max<std::size_t>(1, split_.threads());
     drift_partial_.resize(ranges);
     const auto range_of = [&](std::size_t t) {
@@ -753,10 +748,12 @@ void Simulation::step() {
       const std::size_t last = t + 1 == ranges ? n : split_.end(t) * kWallBlock;
       return std::pair{std::min(n, first), std::min(n, last)};
     };
-    // One range's kick and drift; its partial results on the thread's stack (the entries of a
-    // shared vector would share cache lines).
+    // One range's kick and drift; its partial results on the thread's stack until the end (the
+    // entries of the shared drift_partial_ share cache lines).
     const auto kick_and_drift = [&](std::size_t begin, std::size_t end) {
-      Partial local;
+      TopTwo moved_here;
+      int too_fast_here = 0;
+      double tool_moved2_here = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
         p.velocity[i] += (0.5 * dt) * (p.force[i] * p.inv_mass[i] + g);
         p.angular_velocity[i] =
@@ -781,14 +778,14 @@ void Simulation::step() {
           position.y = y;
           position.z = z;
         }
-        local.moved.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
-        local.too_fast |= fast ? 1 : 0;
+        moved_here.add(finite ? std::sqrt(d2) - (listed_radius[i] - r) : 1e301);
+        too_fast_here |= fast ? 1 : 0;
         if (i < tracked) {
           const Vec3 from_tool = {x - xm[i].x, y - xm[i].y, z - xm[i].z};
-          local.tool_moved2 = std::max(local.tool_moved2, finite ? norm2(from_tool) : 1e301);
+          tool_moved2_here = std::max(tool_moved2_here, finite ? norm2(from_tool) : 1e301);
         }
       }
-      return local;
+      return DriftPartial{moved_here.first, moved_here.second, tool_moved2_here, too_fast_here};
     };
     const int team_size = static_cast<int>(ranges);
 #pragma omp parallel num_threads(team_size) if (ranges > 1 && n > kParallelMinimum)
@@ -797,8 +794,7 @@ void Simulation::step() {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       for (std::size_t t = thread; t < ranges; t += team) {
         const auto [begin, end] = range_of(t);
-        const Partial part = kick_and_drift(begin, end);
-        drift_partial_[t] = {part.moved.first, part.moved.second, part.tool_moved2, part.too_fast};
+        drift_partial_[t] = kick_and_drift(begin, end);
       }
     }
     for (std::size_t t = 0; t < ranges; ++t) {
